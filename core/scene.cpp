@@ -390,7 +390,13 @@ Scene parse_scene_text(const std::string& text, const std::string& path) {
       f.fail("band_cells", "must lie in [2.5, 8] cells (a full CE/SE step reads 2 cells across the interface)");
     s.interfaces.separation = f.boolean_or("separation", true);
     s.interfaces.free_surface = f.choice_or("free_surface", {"mirror", "riemann"}, "mirror");
+    s.interfaces.coupling = f.choice_or("coupling", {"ghost_fluid"}, "ghost_fluid");
+    s.interfaces.free_surface_velocity =
+        f.choice_or("free_surface_velocity", {"extrapolated", "ghost"}, "extrapolated");
     f.finish();
+    SceneTable d = top.table("diagnostics");
+    s.diagnostics.step_budgets = d.boolean_or("step_budgets", false);
+    d.finish();
     for (int k = 0; k < 4; ++k)
       if (s.boundary[k] == "inflow") top.fail("boundary", "inflow boundaries are not supported in multimaterial scenes");
   }

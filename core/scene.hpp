@@ -104,6 +104,19 @@ struct InterfaceSpec {
   // Free surfaces (void, separated contacts): "mirror" (image state, traction odd) or
   // "riemann" (the acoustic free-surface state of the probed material).
   std::string free_surface = "mirror";
+  // How the materials act on each other at their fronts: "ghost_fluid" (the modified ghost
+  // fluid, solve/multimaterial/ghost_fluid.cpp).
+  std::string coupling = "ghost_fluid";
+  // Velocity that moves a free surface's markers: "extrapolated" (the interior velocity by
+  // a parabola through three probes along the normal) or "ghost" (the ghost's own).
+  std::string free_surface_velocity = "extrapolated";
+};
+
+// [diagnostics]: what a run writes beyond its checkpoints, for the developers' probes.
+struct DiagnosticsSpec {
+  // step_budgets.csv beside the checkpoints: per step and material the budget changes of
+  // the coupling, the march and the front motion (multimaterial scenes).
+  bool step_budgets = false;
 };
 
 struct Scene {
@@ -121,6 +134,7 @@ struct Scene {
   std::optional<FlowState> inflow;
   SchemeSpec scheme;
   InterfaceSpec interfaces;
+  DiagnosticsSpec diagnostics;
   OutputSpec output;
   SolverSpec solver;
 

@@ -90,6 +90,7 @@ int run_solver(const SolveOptions& o) {
   }
 
   std::unique_ptr<Stepper> stepper = make_stepper(s);
+  stepper->set_output_folder(out_dir);
   g_stop_signal = 0;
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
@@ -170,6 +171,7 @@ int run_solver(const SolveOptions& o) {
     std::printf("stop: %s at cycle %lld, t = %.6e s; %lld steps in %.3f s, %.3e cells/s; %s\n",
                 reason.c_str(), s.header.cycle, s.header.time, steps_done, wall,
                 double(steps_done) * g.cells[0] * g.cells[1] / std::max(wall, 1e-9), stepper->norm(s).c_str());
+  if (!o.quiet && steps_done > 0) std::printf("%s", stepper->stage_report().c_str());
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);
   return kExitOk;

@@ -20,6 +20,10 @@ class Stepper {
   virtual double next_event_after(double /*t*/) const { return std::numeric_limits<double>::infinity(); }
   // A few numbers that change if anything changes ("mass 1.234e+00 energy ...").
   virtual std::string norm(const RunState& s) const = 0;
+  // The folder the run's checkpoints go to (for diagnostics files written beside them).
+  virtual void set_output_folder(const std::string& /*folder*/) {}
+  // Where a step spends its time, one line per stage ("" where the mode has no stages).
+  virtual std::string stage_report() const { return ""; }
 };
 
 // The stepper of the scene's mode. For hydro scenes, s must have been loaded with

@@ -10,13 +10,9 @@
 // free surface (void, or a separated contact) has sigma* = 0.
 #include <cmath>
 
-namespace crater::multimaterial {
+#include "solve/physics/interface_physics.hpp"  // FaceState
 
-struct FaceState {
-  double u = 0, ut = 0;      // normal and tangential velocity
-  double sigma = 0, tau = 0; // normal and shear traction (tension positive)
-  double Z = 0, Zs = 0;      // longitudinal and shear impedance
-};
+namespace crater::multimaterial {
 
 struct InterfaceState {
   double u = 0;       // normal velocity of A's side of the interface

@@ -36,6 +36,21 @@ class MultiStepper : public Stepper {
                   model_->free_vertices());
     return buf;
   }
+  void set_output_folder(const std::string& folder) override { model_->set_output_folder(folder); }
+  // The share of the step in each stage (the serial stages show up here).
+  std::string stage_report() const override {
+    const auto names = model_->stage_names();
+    const auto& sec = model_->stage_seconds();
+    double total = 0;
+    for (double x : sec) total += x;
+    std::string out = "  stages:";
+    char buf[160];
+    for (std::size_t k = 0; k < names.size(); ++k) {
+      std::snprintf(buf, sizeof buf, "%s %s %.1f %%", k ? "," : "", names[k].c_str(), total > 0 ? 100.0 * sec[k] / total : 0.0);
+      out += buf;
+    }
+    return out + "\n";
+  }
 
  private:
   std::shared_ptr<MultiModel> model_;

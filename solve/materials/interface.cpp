@@ -1,0 +1,151 @@
+#include "solve/materials/interface.hpp"
+
+#include <cmath>
+
+#include "core/roots.hpp"
+
+namespace crater::materials {
+
+namespace {
+
+// Normal/tangential parts of an in-plane deviator, n = (nx, ny), t = (-ny, nx).
+void rotate_in(double nx, double ny, double sxx, double syy, double sxy, double& snn, double& stt,
+               double& snt) {
+  snn = nx * nx * sxx + 2 * nx * ny * sxy + ny * ny * syy;
+  stt = ny * ny * sxx - 2 * nx * ny * sxy + nx * nx * syy;
+  snt = nx * ny * (syy - sxx) + (nx * nx - ny * ny) * sxy;
+}
+void rotate_out(double nx, double ny, double snn, double stt, double snt, double& sxx, double& syy,
+                double& sxy) {
+  sxx = nx * nx * snn + ny * ny * stt - 2 * nx * ny * snt;
+  syy = ny * ny * snn + nx * nx * stt + 2 * nx * ny * snt;
+  sxy = nx * ny * (snn - stt) + (nx * nx - ny * ny) * snt;
+}
+
+class RegistryInterface final : public InterfacePhysics {
+ public:
+  RegistryInterface(const MaterialModels& m, std::shared_ptr<const Physics> physics)
+      : physics_(std::move(physics)), L_(m.layout), G_(m.constants.G), rho0_(m.density),
+        T0_(m.constants.reference_T), damage_(m.damage_model),
+        nw_(int(physics_->primitive_names().size())) {}
+
+  const Physics& physics() const override { return *physics_; }
+  int primitives() const override { return nw_; }
+
+  FaceState face(const double* w, double nx, double ny) const override {
+    FaceState f;
+    const double rho = w[0], u = w[1], v = w[2], p = w[3];
+    f.u = u * nx + v * ny;
+    f.ut = -u * ny + v * nx;
+    double snn = 0, stt = 0, snt = 0;
+    if (L_.sxx >= 0) rotate_in(nx, ny, w[L_.sxx], w[L_.syy], w[L_.sxy], snn, stt, snt);
+    f.sigma = -p + snn;
+    f.tau = snt;
+    // c_L from the physics' signal speed at rest.
+    double U[kMaxComponents], ws[kMaxComponents];
+    for (int c = 0; c < nw_; ++c) ws[c] = w[c];
+    ws[1] = ws[2] = 0.0;
+    physics_->to_conserved(ws, U);
+    const double* Up[kMaxComponents];
+    for (int c = 0; c < physics_->components(); ++c) Up[c] = &U[c];
+    double x = 1.0, s = 0.0;
+    PointRow row{1, Up, Up, Up, &x, 0.0};
+    physics_->signal_speeds(row, nullptr, nullptr, &s);
+    f.Z = rho * s;
+    f.Zs = L_.sxx >= 0 ? std::sqrt(rho * shear_modulus(w)) : 0.0;
+    return f;
+  }
+
+  void with_traction(const double* wa, double nx, double ny, double un, double ut, double sigma, double tau,
+                     double* wg) const override {
+    for (int c = 0; c < nw_; ++c) wg[c] = wa[c];
+    wg[1] = un * nx - ut * ny;
+    wg[2] = un * ny + ut * nx;
+    double snn = 0, stt = 0, snt = 0;
+    if (L_.sxx >= 0) {
+      rotate_in(nx, ny, wa[L_.sxx], wa[L_.syy], wa[L_.sxy], snn, stt, snt);
+      rotate_out(nx, ny, snn, stt, tau, wg[L_.sxx], wg[L_.syy], wg[L_.sxy]);
+    }
+    const double p_g = snn - sigma;
+    wg[0] = hugoniot_density(wa, snn, p_g);
+    wg[3] = p_g;
+  }
+
+  void reflected(const double* wi, double nx, double ny, double* wg) const override {
+    for (int c = 0; c < nw_; ++c) wg[c] = wi[c];
+    double snn = 0, stt = 0, snt = 0;
+    if (L_.sxx >= 0) {
+      rotate_in(nx, ny, wi[L_.sxx], wi[L_.syy], wi[L_.sxy], snn, stt, snt);
+      rotate_out(nx, ny, snn, stt, -snt, wg[L_.sxx], wg[L_.syy], wg[L_.sxy]);
+    }
+    const double p_g = 2.0 * snn - wi[3];  // sigma_nn(ghost) = -sigma_nn(image)
+    wg[0] = hugoniot_density(wi, snn, p_g);
+    wg[3] = p_g;
+  }
+
+  void body_state(double u, double v, double T, double* w) const override {
+    for (int c = 0; c < nw_; ++c) w[c] = 0.0;
+    w[0] = rho0_;
+    w[1] = u;
+    w[2] = v;
+    if (L_.T >= 0) w[L_.T] = T;
+  }
+
+  double shear_modulus(const double*) const override { return L_.sxx >= 0 ? G_ : 0.0; }
+
+  double elastic_energy(const double* U) const override {
+    if (L_.sxx < 0 || !(G_ > 0)) return 0.0;
+    const double sxx = U[L_.sxx], syy = U[L_.syy], sxy = U[L_.sxy], stt = -(sxx + syy);
+    return (sxx * sxx + syy * syy + stt * stt + 2 * sxy * sxy) / (4 * G_);
+  }
+
+  bool failed(const double* w) const override { return damage_ && L_.D >= 0 && w[L_.D] >= damage_->critical(); }
+
+ private:
+  // Density at pressure p_g on the Rankine-Hugoniot curve through the state wa (normal
+  // stress P = p - s_nn, compression positive; the deviator is kept, so P_g - P_a =
+  // p_g - p_a):  e_g = e_a + (P_a + P_g)(1/rho_a - 1/rho_g)/2  and p(rho_g, e_g) = p_g,
+  // solved for rho_g. For expansions it is the Hugoniot branch below the state,
+  // second-order close to the isentrope. A linearised density (rho_a + dp/c_b^2) instead
+  // leaves the ghost at the wrong entropy: in the impact-1d case it heated the interface
+  // layer instead of compressing it, and the plateau collapsed.
+  double hugoniot_density(const double* wa, double snn, double p_g) const {
+    const double rho_a = wa[0], p_a = wa[3];
+    if (p_g == p_a) return rho_a;
+    const int nc = physics_->components();
+    double Ua[kMaxComponents], U[kMaxComponents], w[kMaxComponents];
+    for (int c = 0; c < nw_; ++c) w[c] = wa[c];
+    w[1] = w[2] = 0.0;
+    physics_->to_conserved(w, Ua);
+    const double e_a = Ua[3] / rho_a;
+    const double mean_P = 0.5 * (p_a + p_g) - snn;
+    auto g = [&](double rho) {
+      for (int c = 0; c < nc; ++c) U[c] = Ua[c];
+      U[0] = rho, U[1] = U[2] = 0.0;
+      U[3] = rho * (e_a + mean_P * (1.0 / rho_a - 1.0 / rho));
+      physics_->to_primitive(U, w);
+      return w[3] - p_g;
+    };
+    // Compression (p_g > p_a) lies at rho > rho_a, expansion below; g rises with rho:
+    // bracket, then regula falsi (a few evaluations where bisection took 48).
+    const double lo = p_g > p_a ? rho_a : 0.6 * rho_a, hi = p_g > p_a ? 1.6 * rho_a : rho_a;
+    const double glo = g(lo), ghi = g(hi);
+    if (!(glo <= 0.0 && ghi >= 0.0)) return p_g > p_a ? hi : lo;  // beyond the bracket: clamp
+    return illinois_root(g, lo, hi, glo, ghi, 1e-12 * rho_a, 1e-13 * std::fabs(p_g - p_a), 60);
+  }
+
+  std::shared_ptr<const Physics> physics_;
+  Layout L_;
+  double G_, rho0_, T0_;
+  std::shared_ptr<const Damage> damage_;
+  int nw_;
+};
+
+}  // namespace
+
+std::unique_ptr<const InterfacePhysics> make_interface_physics(const MaterialModels& models,
+                                                                std::shared_ptr<const Physics> physics) {
+  return std::make_unique<RegistryInterface>(models, std::move(physics));
+}
+
+}  // namespace crater::materials

@@ -1,0 +1,37 @@
+#pragma once
+// Stage "coupling": how the materials of a multimaterial scene act on each other at their
+// fronts. A coupling fills, before each full CE/SE step, every material's band outside its
+// region, and may exchange fluxes after the march. Today's coupling is the modified ghost
+// fluid (ghost_fluid.cpp); a conservative coupling (an interface exchange of mass,
+// momentum and energy within the space-time elements) implements the same interface and
+// is chosen by [interfaces] coupling. A coupling reads materials only through their
+// InterfacePhysics (solve/physics/interface_physics.hpp) and the probes of sampling.hpp.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/scene.hpp"
+#include "solve/multimaterial/material.hpp"
+
+namespace crater::multimaterial {
+
+// Ghost vertices of the last fill, for the progress line.
+struct CouplingCounts {
+  long contact = 0, free = 0;
+};
+
+class InterfaceCoupling {
+ public:
+  virtual ~InterfaceCoupling() = default;
+  virtual std::string name() const = 0;
+  // Before the march: the states the scheme reads outside each material's region.
+  virtual CouplingCounts fill(std::vector<Material>& mats) = 0;
+  // After the march: what the interfaces exchanged over dt (a conservative coupling
+  // corrects both sides here). The ghost fluid exchanges nothing beyond its ghost states.
+  virtual void exchange(std::vector<Material>& /*mats*/, double /*dt*/) {}
+};
+
+// The coupling the scene's [interfaces] section names.
+std::unique_ptr<InterfaceCoupling> make_coupling(const Scene& scene, const Grid& grid);
+
+}  // namespace crater::multimaterial

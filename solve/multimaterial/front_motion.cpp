@@ -1,0 +1,160 @@
+#include "solve/multimaterial/front_motion.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "core/errors.hpp"
+#include "solve/multimaterial/sampling.hpp"
+
+namespace crater::multimaterial {
+
+namespace {
+
+FrontTrackingOptions tracking(const Scene& s) {
+  FrontTrackingOptions o;
+  o.interpolation = s.fronts.interpolation == "exact" ? "bilinear" : s.fronts.interpolation;
+  o.merge_below = s.fronts.merge_below;
+  o.insert_above = s.fronts.insert_above;
+  o.insertion = s.fronts.insertion;
+  o.projection = s.fronts.projection;
+  o.spacing = s.fronts.spacing;
+  o.band_cells = s.interfaces.band_cells + 3.0;
+  return o;
+}
+
+}  // namespace
+
+FrontMotion::FrontMotion(const Scene& scene, const Grid& grid, const SideRules& sides)
+    : grid_(grid), sides_(sides), band_cells_(scene.interfaces.band_cells),
+      extrapolate_(scene.interfaces.free_surface_velocity == "extrapolated"),
+      tracker_(std::make_unique<FrontTracker>(grid, tracking(scene))) {
+  for (const auto& b : scene.bodies) body_names_.push_back(b.name);
+}
+
+void FrontMotion::start(const std::vector<Material>& mats) {
+  u0_.assign(mats.size(), {});
+  v0_.assign(mats.size(), {});
+  for (std::size_t q = 0; q < mats.size(); ++q) node_velocity(mats[q], u0_[q], v0_[q]);
+}
+
+void FrontMotion::advance(std::vector<Front>& fronts, const std::vector<Material>& mats, double t, double dt) {
+  for (std::size_t q = 0; q < mats.size(); ++q) {
+    std::vector<double> u1, v1;
+    node_velocity(mats[q], u1, v1);
+    for (std::size_t p = 0; p < u1.size(); ++p)
+      u1[p] = 0.5 * (u0_[q][p] + u1[p]), v1[p] = 0.5 * (v0_[q][p] + v1[p]);
+    std::vector<Front> mine;
+    std::vector<std::size_t> where;
+    for (std::size_t f = 0; f < fronts.size(); ++f)
+      for (int b : mats[q].bodies)
+        if (fronts[f].body == body_names_[std::size_t(b)]) {
+          mine.push_back(std::move(fronts[f]));
+          where.push_back(f);
+        }
+    tracker_->advance(mine, u1, v1, dt);
+    for (std::size_t k = 0; k < mine.size(); ++k) fronts[where[k]] = std::move(mine[k]);
+  }
+  keep_in_grid(fronts, t + dt);
+}
+
+// Markers stay inside the grid (a wall or the axis is a mirror: nothing crosses it), and
+// a marker within 1e-3 h of a wall lies on it (a face pressed against a wall stays there;
+// what remains of the creep of the interpolated velocity is put back).
+void FrontMotion::keep_in_grid(std::vector<Front>& fronts, double t_end) const {
+  const Grid& g = grid_;
+  const double snap = 1e-3 * g.hmin();
+  const auto& wall = sides_.wall;
+  for (auto& f : fronts)
+    for (std::size_t k = 0; k < f.size(); ++k) {
+      if (!std::isfinite(f.x[k]) || !std::isfinite(f.y[k]))
+        throw RunError("front '" + f.name + "' marker " + std::to_string(k) + " became non-finite at t = " +
+                       std::to_string(t_end) + " s");
+      f.x[k] = std::clamp(f.x[k], g.lower[0], g.upper[0]);
+      f.y[k] = std::clamp(f.y[k], g.lower[1], g.upper[1]);
+      if (wall[0] && f.x[k] < g.lower[0] + snap) f.x[k] = g.lower[0];
+      if (wall[1] && f.x[k] > g.upper[0] - snap) f.x[k] = g.upper[0];
+      if (wall[2] && f.y[k] < g.lower[1] + snap) f.y[k] = g.lower[1];
+      if (wall[3] && f.y[k] > g.upper[1] - snap) f.y[k] = g.upper[1];
+    }
+}
+
+void FrontMotion::node_velocity(const Material& m, std::vector<double>& u, std::vector<double>& v) const {
+  const Grid& g = grid_;
+  u.assign(g.node_count(), 0.0);
+  v.assign(g.node_count(), 0.0);
+  const double far = band_cells_ * g.hmin();
+  const auto& V = m.solver->vertices();
+  for (int j = 0; j <= g.cells[1]; ++j)
+    for (int i = 0; i <= g.cells[0]; ++i) {
+      const std::size_t p = g.node(i, j);
+      if (!(m.phi[p] < far)) continue;
+      u[p] = V.U[1][p] / V.U[0][p];
+      v[p] = V.U[2][p] / V.U[0][p];
+    }
+  // Free-surface ghosts: the velocity extrapolated along the normal by the parabola through
+  // three probes inside (h, 2 h and 3 h below the interface point), not the ghost's own
+  // (the mirror image's) velocity. A reflected field is even about the surface, so
+  // interpolating it at the front gives u_s - O(h du_n/dn): a front that lags a stretching
+  // surface and loses volume at first order (the Taylor mushroom). The parabola's error is
+  // O(h^3 d3u/dn3); a straight line through 1.5 h and 3 h left O(h^2 d2u/dn2) and lost
+  // 0.24 / 0.14 % of the Taylor cylinder's mass at 40 / 60 cells (the parabola: 0.011 /
+  // 0.005 %).
+  if (extrapolate_ && m.free_ghost.size() == g.node_count()) {
+    const double h = g.hmin(), d1 = h, d2 = 2.0 * h, d3 = 3.0 * h;
+#pragma omp parallel for schedule(dynamic, 4)
+    for (int j = 0; j <= g.cells[1]; ++j) {
+      double w1[kMaxComponents], w2[kMaxComponents], w3[kMaxComponents];
+      for (int i = 0; i <= g.cells[0]; ++i) {
+        const std::size_t p = g.node(i, j);
+        const double ph = m.phi[p];
+        if (!(ph > 0.0 && ph < far) || !m.free_ghost[p]) continue;
+        double nx = (m.phi[g.node(i + 1, j)] - m.phi[g.node(i - 1, j)]) / (2 * g.h(0));
+        double ny = (m.phi[g.node(i, j + 1)] - m.phi[g.node(i, j - 1)]) / (2 * g.h(1));
+        const double nn = std::hypot(nx, ny);
+        if (!(nn > 1e-6)) continue;
+        nx /= nn, ny /= nn;
+        const double xi = g.xn(i) - ph * nx, yi = g.yn(j) - ph * ny;
+        if (!probe(g, m, xi - d1 * nx, yi - d1 * ny, w1) || !probe(g, m, xi - d2 * nx, yi - d2 * ny, w2) ||
+            !probe(g, m, xi - d3 * nx, yi - d3 * ny, w3))
+          continue;
+        // Lagrange weights at depth z = -phi (the vertex, outside; at most 2 h out).
+        const double z = -std::min(ph, 2.0 * h);
+        const double l1 = (z - d2) * (z - d3) / ((d1 - d2) * (d1 - d3));
+        const double l2 = (z - d1) * (z - d3) / ((d2 - d1) * (d2 - d3));
+        const double l3 = (z - d1) * (z - d2) / ((d3 - d1) * (d3 - d2));
+        u[p] = l1 * w1[1] + l2 * w2[1] + l3 * w3[1];
+        v[p] = l1 * w1[2] + l2 * w2[2] + l3 * w3[2];
+      }
+    }
+  }
+  // On the axis and on a wall the normal velocity is zero: the solver's own value there is
+  // only close to zero (a wall at r = const is no exact mirror in r-z), and markers on the
+  // wall would creep off it, turning the face pressed against the wall into an interface.
+  const auto& mirror = sides_.mirror;
+  for (int j = 0; j <= g.cells[1]; ++j) {
+    if (mirror[0]) u[g.node(0, j)] = 0.0;
+    if (mirror[1]) u[g.node(g.cells[0], j)] = 0.0;
+  }
+  for (int i = 0; i <= g.cells[0]; ++i) {
+    if (mirror[2]) v[g.node(i, 0)] = 0.0;
+    if (mirror[3]) v[g.node(i, g.cells[1])] = 0.0;
+  }
+  // Ghost nodes: mirror images at axis and walls (normal component odd), copies elsewhere.
+  for (int j = 0; j <= g.cells[1]; ++j)
+    for (int k = 1; k <= g.ghost; ++k) {
+      const bool mlo = mirror[0], mhi = mirror[1];
+      const std::size_t lo = g.node(mlo ? k : 0, j), hi = g.node(mhi ? g.cells[0] - k : g.cells[0], j);
+      u[g.node(-k, j)] = mlo ? -u[lo] : u[lo], v[g.node(-k, j)] = v[lo];
+      u[g.node(g.cells[0] + k, j)] = mhi ? -u[hi] : u[hi], v[g.node(g.cells[0] + k, j)] = v[hi];
+    }
+  for (int i = -g.ghost; i <= g.cells[0] + g.ghost; ++i)
+    for (int k = 1; k <= g.ghost; ++k) {
+      const bool mlo = mirror[2], mhi = mirror[3];
+      const std::size_t lo = g.node(i, mlo ? k : 0), hi = g.node(i, mhi ? g.cells[1] - k : g.cells[1]);
+      u[g.node(i, -k)] = u[lo], v[g.node(i, -k)] = mlo ? -v[lo] : v[lo];
+      u[g.node(i, g.cells[1] + k)] = u[hi], v[g.node(i, g.cells[1] + k)] = mhi ? -v[hi] : v[hi];
+    }
+}
+
+}  // namespace crater::multimaterial

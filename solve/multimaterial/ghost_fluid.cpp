@@ -1,0 +1,138 @@
+// The modified ghost-fluid coupling (MGFM, Liu, Khoo & Yeo, JCP 190 (2003) 651): every
+// vertex outside a material's region but within band_cells of it gets, for that material,
+// the interface state of a local Riemann problem normal to the interface
+// (interface_riemann.hpp), computed from the material's own state probed 1.5 h inside its
+// interface and the state of the material across (contact) or none (free surface/void).
+//
+// Free surfaces (void, or a contact that separated) are by default filled by reflection
+// ([interfaces] free_surface = "mirror"): the ghost takes the state at its image point
+// x - 2 phi n with the normal and shear tractions odd and the rest even, so the traction
+// vanishes at the surface whatever the stress gradient inside. The Riemann alternative
+// ("riemann": the constant acoustic free-surface state u* = u_A - sigma_A/Z_A of the state
+// probed 1.5 h inside) accelerates a surface wherever the probed stress is not zero (a
+// residual stress, a gradient) and gained 22 % of the initial kinetic energy on the coarse
+// Taylor cylinder, against 10 % by reflection (runs/taylor, pipelines/multimaterial).
+//
+// Why once per full step suffices (no per-half-step hook in cese::Solver): a full step
+// C <- V, V <- C moves information one cell per axis, so a real vertex's new state reads
+// old vertices at most one cell away in each axis (distance <= sqrt(2) h); every such
+// vertex outside the region lies in the band (>= 2.5 h, default 4 h) and holds its ghost
+// state; the ghost centres of the half step are formed by the scheme from those vertices.
+// Beyond the band a material holds a dormant state (reference density at rest, zero
+// stress), which never reaches its real region within a step.
+#include <cmath>
+
+#include "solve/multimaterial/coupling.hpp"
+#include "solve/multimaterial/interface_riemann.hpp"
+#include "solve/multimaterial/sampling.hpp"
+
+namespace crater::multimaterial {
+
+namespace {
+
+class GhostFluidCoupling final : public InterfaceCoupling {
+ public:
+  GhostFluidCoupling(const Scene& scene, const Grid& grid)
+      : grid_(grid), band_cells_(scene.interfaces.band_cells), friction_(scene.interfaces.friction),
+        separation_(scene.interfaces.separation), mirror_free_(scene.interfaces.free_surface == "mirror") {}
+
+  std::string name() const override { return "ghost_fluid"; }
+
+  CouplingCounts fill(std::vector<Material>& mats) override {
+    CouplingCounts n;
+    for (std::size_t k = 0; k < mats.size(); ++k) fill_material(mats, k, n);
+    return n;
+  }
+
+ private:
+  void fill_material(std::vector<Material>& mats, std::size_t k, CouplingCounts& n) const;
+
+  Grid grid_;
+  double band_cells_, friction_;
+  bool separation_, mirror_free_;
+};
+
+void GhostFluidCoupling::fill_material(std::vector<Material>& mats, std::size_t k, CouplingCounts& n) const {
+  Material& m = mats[k];
+  const Grid& g = grid_;
+  const double h = g.hmin(), band = band_cells_ * h;
+  const double probe_depth = 1.5 * h, contact_gap = 0.5 * h;
+  const InterfacePhysics& A = *m.iface;
+  const int nc = A.components();
+  auto& V = m.solver->vertices();
+  double Ud[kMaxComponents];
+  m.physics->to_conserved(m.dormant.data(), Ud);
+  long contacts = 0, frees = 0;
+  m.free_ghost.assign(g.node_count(), 0);
+  // Writes only vertices outside m's region and reads only vertices inside it (probes),
+  // so the order of the vertices does not matter and threads give the same result.
+#pragma omp parallel for schedule(dynamic, 4) reduction(+ : contacts, frees)
+  for (int j = 0; j <= g.cells[1]; ++j) {
+    double wa[kMaxComponents], wb[kMaxComponents], wg[kMaxComponents], U[kMaxComponents];
+    for (int i = 0; i <= g.cells[0]; ++i) {
+      const std::size_t p = g.node(i, j);
+      const double ph = m.phi[p];
+      if (ph <= 0.0) continue;
+      auto put = [&](const double* Uv) {
+        for (int c = 0; c < nc; ++c) V.U[c][p] = Uv[c], V.Ux[c][p] = 0.0, V.Uy[c][p] = 0.0;
+      };
+      if (ph >= band) { put(Ud); continue; }
+      double nx = (m.phi[g.node(i + 1, j)] - m.phi[g.node(i - 1, j)]) / (2 * g.h(0));
+      double ny = (m.phi[g.node(i, j + 1)] - m.phi[g.node(i, j - 1)]) / (2 * g.h(1));
+      const double nn = std::hypot(nx, ny);
+      if (!(nn > 1e-6)) { put(Ud); continue; }
+      nx /= nn, ny /= nn;
+      const double x = g.xn(i), y = g.yn(j);
+      const double xi = x - ph * nx, yi = y - ph * ny;  // interface point
+      if (!probe(g, m, xi - probe_depth * nx, yi - probe_depth * ny, wa)) { put(Ud); continue; }
+      const FaceState fa = A.face(wa, nx, ny);
+      // The nearest other material at the interface point: contact if its front is there.
+      int other = -1;
+      double gap = contact_gap;
+      for (std::size_t q = 0; q < mats.size(); ++q) {
+        if (q == k) continue;
+        const double d = phi_at(g, mats[q], xi, yi);
+        if (d < gap) gap = d, other = int(q);
+      }
+      InterfaceState st;
+      bool in_contact = false;
+      if (other >= 0) {
+        const Material& b = mats[std::size_t(other)];
+        const double dist = std::max(gap, 0.0) + probe_depth;
+        if (probe(g, b, xi + dist * nx, yi + dist * ny, wb)) {
+          st = contact(fa, b.iface->face(wb, nx, ny), friction_, separation_);
+          in_contact = st.contact;
+        } else {
+          st = free_surface(fa);
+        }
+      } else {
+        st = free_surface(fa);
+      }
+      if (in_contact) ++contacts; else ++frees;
+      if (!in_contact) m.free_ghost[p] = 1;
+      if (!in_contact && mirror_free_) {
+        // Free surface by reflection of the image point's state (see the file comment).
+        double wi[kMaxComponents];
+        if (!probe(g, m, x - 2 * ph * nx, y - 2 * ph * ny, wi)) { put(Ud); continue; }
+        A.reflected(wi, nx, ny, wg);
+      } else {
+        // A's probed state with the interface's normal velocity and traction, its
+        // tangential velocity and shear traction from the Riemann problem.
+        A.with_traction(wa, nx, ny, st.u, st.ut, st.sigma, st.tau, wg);
+      }
+      m.physics->to_conserved(wg, U);
+      put(U);
+    }
+  }
+  n.contact += contacts;
+  n.free += frees;
+}
+
+}  // namespace
+
+std::unique_ptr<InterfaceCoupling> make_coupling(const Scene& scene, const Grid& grid) {
+  // [interfaces] coupling: the scene parser admits only the couplings built here.
+  return std::make_unique<GhostFluidCoupling>(scene, grid);
+}
+
+}  // namespace crater::multimaterial

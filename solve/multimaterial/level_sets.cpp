@@ -1,0 +1,84 @@
+#include "solve/multimaterial/level_sets.hpp"
+
+#include <algorithm>
+
+#include "core/levelset.hpp"
+
+namespace crater::multimaterial {
+
+namespace {
+
+// The grid whose cell centres are the vertices of g (signed_distance works on centres).
+Grid vertex_grid(const Grid& g) {
+  Grid s = g;
+  s.cells = {g.cells[0] + 1, g.cells[1] + 1};
+  for (int a = 0; a < 2; ++a) {
+    s.lower[a] = g.lower[a] - 0.5 * g.h(a);
+    s.upper[a] = g.upper[a] + 0.5 * g.h(a);
+  }
+  return s;
+}
+
+// A front as the level set of a mirror-walled grid sees it: markers lying on a wall
+// side (a mirror) are pushed out of the grid by `offset` along the wall normal (into the
+// ghost layer, where the inside test of signed_distance still sees them), so that
+// the face a body presses against the wall is no interface (the wall is a mirror: the
+// body continues into its image), and the faces meeting the wall continue straight
+// through it. Without this the vertices on the wall, at distance 0 from the pressed face,
+// would be filled as a free surface and the body would let go of the wall.
+Front wall_extended(const Front& f, const Grid& g, const SideRules& sides, double offset) {
+  Front e = f;
+  const double tol = 1e-6 * g.hmin();
+  for (std::size_t k = 0; k < e.size(); ++k) {
+    if (sides.wall[0] && e.x[k] <= g.lower[0] + tol) e.x[k] = g.lower[0] - offset;
+    if (sides.wall[1] && e.x[k] >= g.upper[0] - tol) e.x[k] = g.upper[0] + offset;
+    if (sides.wall[2] && e.y[k] <= g.lower[1] + tol) e.y[k] = g.lower[1] - offset;
+    if (sides.wall[3] && e.y[k] >= g.upper[1] - tol) e.y[k] = g.upper[1] + offset;
+    // Two bodies that touch share a face; where that face runs along a row of vertices
+    // both level sets are exactly 0 there and the vertex belongs to neither. A shift far
+    // below any length of the problem (the same for every front) gives each such vertex
+    // one owner, so the contact is found on both sides.
+    e.y[k] += 1e-9 * g.hmin();
+  }
+  return e;
+}
+
+}  // namespace
+
+LevelSets::LevelSets(const Scene& scene, const Grid& grid, const SideRules& sides)
+    : grid_(grid), sides_(sides), band_cells_(scene.interfaces.band_cells + 3.0) {
+  for (const auto& b : scene.bodies) body_names_.push_back(b.name);
+  body_phi_.assign(body_names_.size(), {});
+}
+
+void LevelSets::project(const std::vector<Front>& fronts, std::vector<Material>& mats) {
+  const Grid vg = vertex_grid(grid_);
+  for (auto& phi : body_phi_) phi.assign(grid_.node_count(), 1e30);
+  for (const auto& f : fronts)
+    for (std::size_t b = 0; b < body_names_.size(); ++b)
+      if (f.body == body_names_[b]) {
+        std::vector<double> phi;
+        signed_distance(wall_extended(f, grid_, sides_, (grid_.ghost - 0.25) * grid_.hmin()), vg, phi, band_cells_);
+        for (std::size_t p = 0; p < phi.size(); ++p) body_phi_[b][p] = std::min(body_phi_[b][p], phi[p]);
+      }
+  for (auto& m : mats) {
+    std::fill(m.phi.begin(), m.phi.end(), 1e30);
+    for (int b : m.bodies)
+      for (std::size_t p = 0; p < m.phi.size(); ++p) m.phi[p] = std::min(m.phi[p], body_phi_[std::size_t(b)][p]);
+  }
+}
+
+void LevelSets::cells(const std::vector<Front>& fronts, std::vector<std::vector<double>>& out) const {
+  for (std::size_t b = 0; b < body_names_.size(); ++b) {
+    std::vector<double> phi(grid_.cell_count(), 1e30);
+    for (const auto& f : fronts)
+      if (f.body == body_names_[b]) {
+        std::vector<double> one;
+        signed_distance(f, grid_, one);
+        for (std::size_t p = 0; p < phi.size(); ++p) phi[p] = std::min(phi[p], one[p]);
+      }
+    out[b] = phi;
+  }
+}
+
+}  // namespace crater::multimaterial
