@@ -86,12 +86,14 @@ void write_attr_f64(const Writer& w, hid_t obj, const char* name, double v) {
 }
 
 // A chunked, Fletcher32-checked dataset of doubles. rank 1 or 2 (dims {ny, nx}).
+// growable: the first dimension unlimited (1D fronts and time series may be empty, and a
+// series can be extended in place by a reader that appends).
 void write_dataset(const Writer& w, hid_t parent, const std::string& name, const double* data,
-                   int rank, const hsize_t* dims) {
+                   int rank, const hsize_t* dims, bool growable = false) {
   Id dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
   hsize_t chunk[2], maxdims[2];
   for (int k = 0; k < rank; ++k) {
-    maxdims[k] = rank == 1 ? H5S_UNLIMITED : dims[k];  // 1D fronts may be empty
+    maxdims[k] = rank == 1 || (growable && k == 0) ? H5S_UNLIMITED : dims[k];
     chunk[k] = dims[k] == 0 ? 1 : dims[k];
   }
   // About 64k values a chunk: rows of the grid stacked, markers in runs.
@@ -246,7 +248,8 @@ void check_format(const Reader& r, hid_t f) {
   if (v != kCheckpointSchema)
     r.fail("attribute schema_version", "schema version " + std::to_string(v) +
                                            " is not supported (this crater reads version " +
-                                           std::to_string(kCheckpointSchema) + ")");
+                                           std::to_string(kCheckpointSchema) +
+                                           (v < kCheckpointSchema ? "; written by an older crater: run crater-pre on its scene again)" : ")"));
 }
 
 }  // namespace
@@ -308,7 +311,21 @@ void write_checkpoint(const std::string& path, const CheckpointHeader& h, const 
         write_attr_string(w, ds, "location", to_string(e.location));
       }
     }
-    // 4. /fronts/<name>: coordinates in link order, flags, per-marker attributes.
+    // 4. /series/<path>: rows x columns, the column names as an attribute.
+    {
+      Id grp = create_group(w, f, "series");
+      for (const auto& e : fields.series()) {
+        const std::size_t nc = e.columns->size();
+        if (e.rows->size() % nc != 0) throw RunError(path + ": series " + e.path + " has a partial row");
+        hsize_t dims[2] = {hsize_t(e.rows->size() / nc), hsize_t(nc)};
+        write_dataset(w, grp, e.path, e.rows->data(), 2, dims, true);
+        std::string names;
+        for (std::size_t c = 0; c < nc; ++c) names += (c ? "," : "") + (*e.columns)[c];
+        Id ds(H5Dopen2(grp, e.path.c_str(), H5P_DEFAULT), H5Dclose);
+        write_attr_string(w, ds, "columns", names);
+      }
+    }
+    // 5. /fronts/<name>: coordinates in link order, flags, per-marker attributes.
     {
       Id grp = create_group(w, f, "fronts");
       for (const auto& fr : fronts) {
@@ -389,6 +406,30 @@ void read_checkpoint_data(const std::string& path, const FieldRegistry& fields,
     if (e.data->size() != dims[0] * dims[1])
       throw RunError(path + ": field " + e.path + " is sized for another grid");
     *e.data = read_dataset(r, grp, "/fields", e.path, 2, dims);
+  }
+  if (!fields.series().empty()) {
+    if (H5Lexists(f, "series", H5P_DEFAULT) <= 0) r.fail("group /series", "missing");
+    Id sg(H5Gopen2(f, "series", H5P_DEFAULT), H5Gclose);
+    if (!sg.ok()) r.fail_hdf5("group /series");
+    for (const auto& e : fields.series()) {
+      const std::size_t nc = e.columns->size();
+      const std::string where = "/series/" + e.path;
+      if (H5Lexists(sg, e.path.c_str(), H5P_DEFAULT) <= 0) r.fail("dataset " + where, "missing");
+      hsize_t dims[2] = {0, 0};
+      {
+        Id ds(H5Dopen2(sg, e.path.c_str(), H5P_DEFAULT), H5Dclose);
+        if (!ds.ok()) r.fail_hdf5("dataset " + where);
+        std::string expect;
+        for (std::size_t c = 0; c < nc; ++c) expect += (c ? "," : "") + (*e.columns)[c];
+        const std::string names = read_attr_string(r, ds, "columns");
+        if (names != expect) r.fail("dataset " + where, "columns '" + names + "' do not match the scene's '" + expect + "'");
+        Id space(H5Dget_space(ds), H5Sclose);
+        if (H5Sget_simple_extent_ndims(space) != 2) r.fail("dataset " + where, "wrong rank");
+        H5Sget_simple_extent_dims(space, dims, nullptr);
+      }
+      const hsize_t expect[2] = {dims[0], hsize_t(nc)};
+      *e.rows = read_dataset(r, sg, "/series", e.path, 2, expect);
+    }
   }
   fronts.clear();
   if (H5Lexists(f, "fronts", H5P_DEFAULT) <= 0) r.fail("group /fronts", "missing");

@@ -2,7 +2,9 @@
 // The HDF5 checkpoint (DESIGN.md section 1): versioned, self-describing, written by the
 // field registry. Root attributes: format, schema_version, cycle, time, dt, output
 // counters, the scene text and the producing version. /grid holds the geometry as
-// attributes, /fields/<path> every registered array, /fronts/<name> the marker fronts.
+// attributes, /fields/<path> every registered array, /series/<path> every registered time
+// series (rows x columns, growable along the rows, its column names in the attribute
+// "columns", comma-separated), /fronts/<name> the marker fronts.
 // Datasets are chunked with the Fletcher32 filter (object headers carry checksums too);
 // the file is written under a temporary name in the same folder, flushed, fsynced and
 // renamed, so a crash never leaves a half-written checkpoint under the real name.
@@ -16,7 +18,9 @@
 namespace crater {
 
 inline constexpr const char* kCheckpointFormat = "crater-checkpoint";
-inline constexpr int kCheckpointSchema = 1;
+// 2: the budget log became the time series /series/multimaterial/budget (1 kept it in
+// node-sized arrays /fields/multimaterial/budget_log_<k>).
+inline constexpr int kCheckpointSchema = 2;
 
 struct CheckpointHeader {
   long long cycle = 0;

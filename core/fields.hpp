@@ -20,15 +20,27 @@ struct FieldEntry {
   std::vector<double>* data;   // owned by the solver state
 };
 
+// A time series: rows of named columns (the multimaterial budget log), stored row-major.
+// Its length is its own, not the grid's; the checkpoint keeps it as /series/<path>.
+struct SeriesEntry {
+  std::string path;                    // e.g. "multimaterial/budget"
+  const std::vector<std::string>* columns;
+  std::vector<double>* rows;           // rows.size() is a multiple of columns->size()
+};
+
 class FieldRegistry {
  public:
   // Registers an array and sizes it for the grid (ghosts included).
   void add(const std::string& path, Location loc, std::vector<double>& data, const Grid& g);
+  // Registers a time series with its column names.
+  void add_series(const std::string& path, const std::vector<std::string>& columns, std::vector<double>& rows);
   const std::vector<FieldEntry>& entries() const { return entries_; }
+  const std::vector<SeriesEntry>& series() const { return series_; }
   const FieldEntry* find(const std::string& path) const;
 
  private:
   std::vector<FieldEntry> entries_;
+  std::vector<SeriesEntry> series_;
 };
 
 }  // namespace crater

@@ -51,7 +51,7 @@ def run_one(bin_dir, out, geometry, n, f):
     subprocess.run([os.path.join(bin_dir, "crater-solve"), os.path.join(run, "0000.h5"), "-q"],
                    check=True, env=env)
     b = mmio.budget_series(run)
-    ix = {c: i for i, c in enumerate(mmio.budget_columns(mmio.materials(mmio.checkpoints(run)[0])))}
+    ix = {c: i for i, c in enumerate(mmio.budget_columns(mmio.checkpoints(run)[0]))}
     e, m = b[:, ix["total_energy"]], b[:, ix["total_mass"]]
     steps, wall = mmio.solve_log(run)
     out = {"geometry": geometry, "cells": [n, n * 26 // 10], "offset": f, "radius_mm": radius,

@@ -105,7 +105,7 @@ def level(run, exact, t_plateau):
     m["end_time_s"] = times[-1]
     # Budgets.
     b = mmio.budget_series(run)
-    cols = mmio.budget_columns(mmio.materials(cps[0]))
+    cols = mmio.budget_columns(cps[0])
     ix = {c: i for i, c in enumerate(cols)}
     for q in ("al", "cu", "total"):
         m["%s_mass_change_max_rel" % q] = float(np.max(np.abs(b[:, ix[q + "_mass"]] / b[0, ix[q + "_mass"]] - 1)))

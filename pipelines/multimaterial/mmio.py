@@ -19,12 +19,7 @@ def grid_of(f):
 def budget_rows(path):
     """The budget rows a checkpoint holds: those since the previous checkpoint."""
     with h5py.File(path, "r") as f:
-        arrs = [np.asarray(f["fields/multimaterial/budget_log_%d" % k]).ravel() for k in range(4)]
-    data = np.concatenate(arrs)
-    rows, cols = int(data[0]), int(data[1])
-    if rows == 0:
-        return np.zeros((0, 0))
-    return data[2:2 + rows * cols].reshape(rows, cols)
+        return np.asarray(f["series/multimaterial/budget"])
 
 
 def budget_series(run_dir):
@@ -43,11 +38,10 @@ def materials(path):
         return sorted(f["fields/materials"].keys())
 
 
-def budget_columns(mats):
-    cols = ["time", "cycle"]
-    for m in list(mats) + ["total"]:
-        cols += ["%s_%s" % (m, q) for q in ("mass", "momentum_x", "momentum_y", "energy", "kinetic")]
-    return cols
+def budget_columns(path):
+    """The budget log's column names, as the checkpoint stores them (materials in scene order)."""
+    with h5py.File(path, "r") as f:
+        return f["series/multimaterial/budget"].attrs["columns"].decode().split(",")
 
 
 def fronts(path):

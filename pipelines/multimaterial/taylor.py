@@ -46,7 +46,7 @@ def level(run):
          "footprint_diameter_mm": float(2e3 * x[on_wall].max()) if on_wall.any() else float("nan"),
          "end_time_s": float(np.ravel(mmio.header(last)["time"])[0]), "markers": int(len(x))}
     b = mmio.budget_series(run)
-    cols = mmio.budget_columns(mmio.materials(cps[0]))
+    cols = mmio.budget_columns(cps[0])
     ix = {c: i for i, c in enumerate(cols)}
     mass = b[:, ix["total_mass"]]
     m["mass_change_end_pct"] = float(100 * (mass[-1] / mass[0] - 1))

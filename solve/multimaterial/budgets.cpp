@@ -62,34 +62,15 @@ std::vector<std::string> budget_columns(const std::vector<Material>& mats) {
 }
 
 void BudgetLog::append(const std::vector<double>& row) {
-  const std::size_t cap = data[0].size();
-  if (cap < 4) return;
-  std::size_t rows = std::size_t(data[0][0]);
-  const std::size_t cols = row.size();
-  if (flushed) rows = 0, flushed = false;
-  const std::size_t start = 2 + rows * cols;
-  if (start + cols > cap * kArrays) return;  // full: rows beyond are dropped
-  for (std::size_t c = 0; c < cols; ++c) {
-    const std::size_t k = start + c;
-    data[k / cap][k % cap] = row[c];
-  }
-  data[0][0] = double(rows + 1);
-  data[0][1] = double(cols);
+  if (flushed) data.clear(), flushed = false;
+  data.insert(data.end(), row.begin(), row.end());
 }
 
 std::vector<std::vector<double>> BudgetLog::rows() const {
   std::vector<std::vector<double>> out;
-  const std::size_t cap = data[0].size();
-  if (cap < 4) return out;
-  const std::size_t rows = std::size_t(data[0][0]), cols = std::size_t(data[0][1]);
-  for (std::size_t r = 0; r < rows; ++r) {
-    std::vector<double> row(cols);
-    for (std::size_t c = 0; c < cols; ++c) {
-      const std::size_t k = 2 + r * cols + c;
-      row[c] = data[k / cap][k % cap];
-    }
-    out.push_back(std::move(row));
-  }
+  const std::size_t nc = columns.size();
+  for (std::size_t k = 0; nc > 0 && k + nc <= data.size(); k += nc)
+    out.emplace_back(data.begin() + std::ptrdiff_t(k), data.begin() + std::ptrdiff_t(k + nc));
   return out;
 }
 

@@ -2,7 +2,6 @@
 // Stage "budgets": per material and in total, mass, momentum, energy and kinetic energy
 // integrated over the material's region (the r-weighted solution-element moments of the
 // vertices, weighted by a smoothed Heaviside of the level set), one row per step.
-#include <array>
 #include <string>
 #include <vector>
 
@@ -25,12 +24,12 @@ std::vector<MaterialBudget> budgets(const Grid& g, const std::vector<Material>& 
 std::vector<double> budget_row(double t, double cycle, const std::vector<MaterialBudget>& b);
 std::vector<std::string> budget_columns(const std::vector<Material>& mats);
 
-// Per-step budget rows since the last checkpoint, kept in node-sized registry arrays so
-// that they are checkpointed and a restart reproduces them bit for bit. Row: see
-// budget_row.
+// Per-step budget rows since the last checkpoint: the checkpoint's time series
+// /series/multimaterial/budget (columns: budget_columns), so that a restart reproduces
+// them bit for bit and a reader concatenates a run's rows over its checkpoints.
 struct BudgetLog {
-  static constexpr int kArrays = 4;
-  std::array<std::vector<double>, kArrays> data;  // [0][0] rows, [0][1] columns, rows after
+  std::vector<std::string> columns;
+  std::vector<double> data;  // row-major, columns.size() values a row
   bool flushed = true;  // a checkpoint was written (or read) since the last row
   void append(const std::vector<double>& row);
   std::vector<std::vector<double>> rows() const;

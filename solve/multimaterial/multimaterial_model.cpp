@@ -67,8 +67,8 @@ std::shared_ptr<MultiModel> MultiModel::attach(RunState& s) {
       s.registry.add("materials/" + mat.name + "/" + name,
                      a.location == cese::Location::node ? Location::node : Location::cell, *a.data, g);
     }
-  for (int k = 0; k < BudgetLog::kArrays; ++k)
-    s.registry.add("multimaterial/budget_log_" + std::to_string(k), Location::node, m->log_.data[k], g);
+  m->log_.columns = m->budget_columns();
+  s.registry.add_series("multimaterial/budget", m->log_.columns, m->log_.data);
   s.model = m;
   return m;
 }

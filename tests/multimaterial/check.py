@@ -87,7 +87,7 @@ elif what == "side_wall":
 elif what == "friction":
     def drag(run):
         b = mmio.budget_series(run)
-        ix = {c: i for i, c in enumerate(mmio.budget_columns(mmio.materials(mmio.checkpoints(run)[0])))}
+        ix = {c: i for i, c in enumerate(mmio.budget_columns(mmio.checkpoints(run)[0]))}
         return 100 * np.max(np.abs(b[:, ix["tubecu_momentum_y"]])) / abs(b[0, ix["cu_momentum_y"]])
     d0, d1 = drag(path), drag(sys.argv[3])
     need(d0 < FRICTIONLESS_DRAG, "frictionless: the tube takes %.2f %% of the rod's momentum (< %g)" % (d0, FRICTIONLESS_DRAG))

@@ -111,3 +111,35 @@ TEST(Checkpoint, ReaderRefusesMissingFieldTruncationAndForeignFiles) {
   EXPECT_THROW(read_checkpoint_header((d / "junk.h5").string()), InputError);
   fs::remove_all(d);
 }
+
+// A time series (the budget log) round-trips with its columns, empty or not, and a reader
+// whose scene has other columns, or a file of the previous schema, is refused by name.
+TEST(Checkpoint, SeriesRoundTripAndColumnsChecked) {
+  fs::path d = temp_dir("series");
+  for (int rows : {0, 3}) {
+    Fixture w;
+    std::vector<std::string> cols = {"time", "cycle", "al_mass"};
+    std::vector<double> data;
+    for (int k = 0; k < rows * 3; ++k) data.push_back(0.1 * k + 1e-17);
+    w.reg.add_series("multimaterial/budget", cols, data);
+    const std::string p = (d / ("s" + std::to_string(rows) + ".h5")).string();
+    write_checkpoint(p, w.h, w.g, w.reg, w.fronts);
+    Fixture r;
+    std::vector<double> back = {42.0};
+    r.reg.add_series("multimaterial/budget", cols, back);
+    std::vector<Front> fronts;
+    read_checkpoint_data(p, r.reg, fronts);
+    EXPECT_EQ(back, data) << rows << " rows";
+    Fixture o;
+    std::vector<std::string> other = {"time", "cycle", "cu_mass"};
+    o.reg.add_series("multimaterial/budget", other, back);
+    try {
+      read_checkpoint_data(p, o.reg, fronts);
+      FAIL() << "mismatched columns accepted";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("/series/multimaterial/budget: columns 'time,cycle,al_mass'"), std::string::npos)
+          << e.what();
+    }
+  }
+  fs::remove_all(d);
+}
