@@ -6,13 +6,9 @@
 
 #include "core/json.hpp"
 #include "core/run_state.hpp"
+#include "postprocess/named_values.hpp"
 
 namespace crater {
-
-struct NamedValues {
-  std::string name;
-  std::vector<double> values;  // interior nodes, first axis fastest
-};
 
 // rho, u, v, p (the physics' primitive names) at every interior node.
 std::vector<NamedValues> hydro_primitives(const RunState& s);

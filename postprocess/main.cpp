@@ -1,7 +1,8 @@
 // crater-post: checkpoints -> ParaView files, metrics, plots.
-//   crater-post RUN_DIR [RUN_DIR ...] [-o OUT] [--case NAME] [--no-vtk] [--no-plot] [-q]
+//   crater-post RUN_DIR [RUN_DIR ...] [-o OUT] [--case NAME] [--no-vtk] [--raw] [--no-plot] [-q]
 //     one RUN_DIR per resolution; summary.json gets one level each, the finest level
-//     gets the ParaView files (OUT/paraview/NAME.pvd), history.csv and the plots.
+//     gets the ParaView files (OUT/paraview/NAME.pvd), history.csv and the plots;
+//     --raw adds the CE/SE unknowns as stored to the .vti files.
 //   crater-post --verify FILE.h5 [...]   reads every dataset (checksums), exit 0 or 2.
 #include <algorithm>
 #include <cstdio>
@@ -33,12 +34,12 @@ struct Options {
   std::vector<std::string> inputs;
   std::string out;
   std::string case_name;
-  bool vtk = true, plot = true, quiet = false, verify = false;
+  bool vtk = true, plot = true, quiet = false, verify = false, raw = false;
 };
 
 void usage(FILE* out) {
   std::fprintf(out,
-               "usage: crater-post RUN_DIR [RUN_DIR ...] [-o OUT] [--case NAME] [--no-vtk] [--no-plot] [-q]\n"
+               "usage: crater-post RUN_DIR [RUN_DIR ...] [-o OUT] [--case NAME] [--no-vtk] [--raw] [--no-plot] [-q]\n"
                "       crater-post --verify CHECKPOINT [...]\n");
 }
 
@@ -78,7 +79,8 @@ void export_finest(const RunFolder& run, const Options& o, const std::string& na
     std::string stem = fs::path(path).stem().string();
     if (o.vtk) {
       write_vti(pv + "/" + name + "_" + stem + ".vti", s,
-                s.scene.solver.mode == "multimaterial" ? multimaterial_fields(s) : hydro_primitives(s));
+                s.scene.solver.mode == "multimaterial" ? multimaterial_fields(s) : VtiExtras{hydro_primitives(s), {}},
+                o.raw);
       write_vtp(pv + "/" + name + "_" + stem + ".vtp", s);
       pvd.push_back({s.header.time, 0, name + "_" + stem + ".vti"});
       pvd.push_back({s.header.time, 1, name + "_" + stem + ".vtp"});
@@ -206,6 +208,7 @@ int main(int argc, char** argv) {
       else if (a == "-o") o.out = value("-o");
       else if (a == "--case") o.case_name = value("--case");
       else if (a == "--no-vtk") o.vtk = false;
+      else if (a == "--raw") o.raw = true;
       else if (a == "--no-plot") o.plot = false;
       else if (a == "-q") o.quiet = true;
       else if (!a.empty() && a[0] == '-') throw InputError("unknown option '" + a + "' (see --help)");

@@ -1,15 +1,18 @@
 #pragma once
-// ParaView fields of a multimaterial checkpoint: at every interior node the state of the
-// material that owns it (the most-inside level set), NaN in the void, the owner's index,
-// and the equivalent stress of solids. Each material's own arrays also carry ghost and
-// dormant values outside its region; these fields show only what is real.
-#include <vector>
-
+// ParaView fields of a multimaterial checkpoint. Every interior node belongs to at most one
+// material, the one whose level set is most inside there (none: void). Per material
+// <m>, the arrays <m>.<quantity>_<unit> hold its physical state where it owns the node and
+// NaN elsewhere: density, velocity (a vector), pressure, the stress deviator's components,
+// the full stress tensor and the von Mises stress of solids, and the plastic strain,
+// temperature, porosity and damage where its model carries them. "material" is the owner's
+// index (-1: void); the FieldData material_index.<m> names each index. Each material's raw
+// arrays also hold ghost and dormant values outside its region; these fields show only
+// what is real. README.md lists the arrays.
 #include "core/run_state.hpp"
-#include "postprocess/hydro_metrics.hpp"
+#include "postprocess/vtk_export.hpp"
 
 namespace crater {
 
-std::vector<NamedValues> multimaterial_fields(RunState& s);
+VtiExtras multimaterial_fields(RunState& s);
 
 }  // namespace crater

@@ -6,7 +6,6 @@
 #include <sstream>
 
 #include "core/json.hpp"
-#include "postprocess/hydro_metrics.hpp"
 
 namespace crater {
 
@@ -54,7 +53,7 @@ std::string field_label(const std::string& path) {
 
 }  // namespace
 
-void write_vti(const std::string& path, const RunState& s, const std::vector<NamedValues>& extra) {
+void write_vti(const std::string& path, const RunState& s, const VtiExtras& extras, bool raw_unknowns) {
   const Grid& g = s.grid();
   const int nx = g.cells[0], ny = g.cells[1];
   std::ostringstream os;
@@ -65,8 +64,9 @@ void write_vti(const std::string& path, const RunState& s, const std::vector<Nam
      << g.lower[1] << " 0\" Spacing=\"" << g.h(0) << " " << g.h(1) << " " << g.h(0) << "\">\n"
      << "    <FieldData>\n"
      << data_array("TIME", "Float64", 1, std::vector<double>{s.header.time})
-     << data_array("CYCLE", "Int64", 1, std::vector<long long>{s.header.cycle})
-     << "    </FieldData>\n"
+     << data_array("CYCLE", "Int64", 1, std::vector<long long>{s.header.cycle});
+  for (const auto& e : extras.field) os << data_array(e.name, "Float64", e.components, e.values);
+  os << "    </FieldData>\n"
      << "    <Piece Extent=\"0 " << nx << " 0 " << ny << " 0 0\">\n";
   // Node fields (the kinematic velocity) as point data, cell fields as cell data; the
   // ghost layers are left out.
@@ -74,16 +74,18 @@ void write_vti(const std::string& path, const RunState& s, const std::vector<Nam
   for (const auto& e : s.registry.entries()) {
     if (e.location != Location::node) continue;
     if (e.path.rfind("multimaterial/", 0) == 0) continue;  // the budget log: rows, not a field
+    if (e.path.rfind("materials/", 0) == 0 && !raw_unknowns) continue;
     std::vector<double> v;
     v.reserve(std::size_t(nx + 1) * (ny + 1));
     for (int j = 0; j <= ny; ++j)
       for (int i = 0; i <= nx; ++i) v.push_back((*e.data)[g.node(i, j)]);
     os << data_array(field_label(e.path), "Float64", 1, v);
   }
-  for (const auto& e : extra) os << data_array(e.name, "Float64", 1, e.values);
+  for (const auto& e : extras.point) os << data_array(e.name, "Float64", e.components, e.values);
   os << "      </PointData>\n      <CellData>\n";
   for (const auto& e : s.registry.entries()) {
     if (e.location != Location::cell) continue;
+    if (e.path.rfind("materials/", 0) == 0 && !raw_unknowns) continue;
     std::vector<double> v;
     v.reserve(std::size_t(nx) * ny);
     for (int j = 0; j < ny; ++j)

@@ -7,13 +7,20 @@
 #include <vector>
 
 #include "core/run_state.hpp"
+#include "postprocess/named_values.hpp"
 
 namespace crater {
 
-// extra: node fields computed by the post-processor (primitive variables), interior
-// nodes with the first axis fastest.
-struct NamedValues;
-void write_vti(const std::string& path, const RunState& s, const std::vector<NamedValues>& extra = {});
+// What the post-processor adds to a .vti beyond the checkpoint's own fields.
+struct VtiExtras {
+  std::vector<NamedValues> point;  // node fields (primitive and derived variables)
+  std::vector<NamedValues> field;  // whole-file values (FieldData), one tuple each
+};
+// The checkpoint's grid fields go in as stored (level sets, the kinematic velocity), except
+// the CE/SE unknowns of the materials (materials/<m>/<U>, <U>_x, <U>_y: conserved
+// variables and their derivatives, ghost and dormant states included), which only
+// raw_unknowns writes: the physical fields in extras are what a reader wants.
+void write_vti(const std::string& path, const RunState& s, const VtiExtras& extras, bool raw_unknowns);
 void write_vtp(const std::string& path, const RunState& s);
 
 struct PvdEntry {

@@ -6,12 +6,16 @@
       each run restarting from the highest-numbered checkpoint the last one left. After
       each kill the highest NNNN.h5 must open, every dataset must read (HDF5 checks its
       Fletcher32 sum), crater-post --verify must accept it (when build/bin has crater-post),
-      and every other NNNN.h5 the run left must be complete too. Temporary files (names
-      starting with '.') may be left behind: they are counted, reported and removed.
+      and every other NNNN.h5 the run left must be complete too. A kill landed inside a
+      write when the killed process left its temporary file (.NNNN.h5.tmp<pid>) and no
+      NNNN.h5: at least one kill must have, or the test proves nothing. Temporary files
+      are counted, reported and removed. Last, the survivor (the highest checkpoint, at
+      cycle c, made by the chain of killed runs) and a clean restart from it 3 steps on must
+      equal an uninterrupted run's checkpoints bit for bit (tests/checkpoint_diff.py).
   kill_test.py --bin DIR --work DIR --scene SCENE.toml sigterm [--seed S]
       SIGTERM and SIGINT during a run: crater-solve writes a checkpoint of the state it
       stopped at and exits 0; that checkpoint restarts, and the restarted run equals an
-      uninterrupted one bit for bit.
+      uninterrupted one bit for bit (output_index aside: the stop adds a checkpoint).
 """
 import argparse
 import os
@@ -24,9 +28,12 @@ import sys
 import time
 
 import h5py
-import numpy as np
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+from checkpoint_diff import differences  # noqa: E402
 
 CKPT = re.compile(r"^[0-9]{4,}\.h5$")
+TEMPORARY = re.compile(r"^\.([0-9]{4,}\.h5)\.tmp([0-9]+)$")  # core/checkpoint.cpp's name
 
 
 def checkpoints(folder):
@@ -88,7 +95,7 @@ def run_sigkill(o, pre, solve, work):
     if p.returncode != 0:
         fail("crater-pre: %s" % p.stderr.decode())
     post_checked = post_skipped = 0
-    hit_write = 0  # kills that left a temporary file: the process died inside a write
+    hit_write = []  # delays of the kills that landed inside a write
     seen_tmp = set()
     t_start = time.monotonic()
     for k in range(o.kills):
@@ -121,7 +128,11 @@ def run_sigkill(o, pre, solve, work):
         new = [n for n in names if n not in before]
         tmp = sorted(n for n in os.listdir(run_dir) if n.startswith(".") and n not in seen_tmp)
         seen_tmp.update(tmp)
-        hit_write += bool(tmp)
+        # Inside a write: this process's temporary file is there and was never renamed.
+        inside = [n for n in tmp if TEMPORARY.match(n) and int(TEMPORARY.match(n).group(2)) == proc.pid
+                  and TEMPORARY.match(n).group(1) not in names]
+        if inside:
+            hit_write.append(delay)
         # Every new file under a final name must be complete; the highest one above all.
         highest = os.path.join(run_dir, names[-1])
         for n in sorted(set(new) | {names[-1]}):
@@ -137,8 +148,10 @@ def run_sigkill(o, pre, solve, work):
         else:
             post_checked += 1
         print("kill %2d at %.3f s: restarted from %s, wrote %d checkpoint(s), highest %s (cycle %d) verified; "
-              "temporary files left: %s" % (k, delay, os.path.basename(start), len(new), names[-1],
-                                            attr_cycle(highest), ", ".join(tmp) if tmp else "none"))
+              "%s; temporary files left: %s"
+              % (k, delay, os.path.basename(start), len(new), names[-1], attr_cycle(highest),
+                 "inside the write of " + TEMPORARY.match(inside[0]).group(1) if inside else "between writes",
+                 ", ".join(tmp) if tmp else "none"))
         # Keep the folder small: older checkpoints are verified and no longer needed.
         for n in names[:-1]:
             if n != "0000.h5":
@@ -148,11 +161,40 @@ def run_sigkill(o, pre, solve, work):
     final = checkpoints(run_dir)[-1]
     if attr_cycle(os.path.join(run_dir, final)) == 0:
         fail("no run got past cycle 0: the kills came before any write")
-    print("%d kills in %.1f s; %d of them inside a write (left a temporary file); "
+    print("%d kills in %.1f s; %d of them inside a write (at %s s); "
           "%d temporary files left in all; crater-post --verify: %s"
-          % (o.kills, time.monotonic() - t_start, hit_write, len(seen_tmp),
-             "%d checked" % post_checked if post_checked else "skipped (no build/bin/crater-post)"))
+          % (o.kills, time.monotonic() - t_start, len(hit_write), ", ".join("%.3f" % d for d in hit_write),
+             len(seen_tmp), "%d checked" % post_checked if post_checked else "skipped (no build/bin/crater-post)"))
+    if not hit_write:
+        fail("no kill landed inside a checkpoint write: the test did not test what it claims")
+    survivor_matches_uninterrupted(solve, run_dir, final, work)
     return 0
+
+
+def survivor_matches_uninterrupted(solve, run_dir, final, work, more=3):
+    """The survivor of the kills, and a clean restart from it `more` steps on, equal an
+    uninterrupted run from checkpoint 0 at the same cycles, bit for bit."""
+    survivor = os.path.join(run_dir, final)
+    c = attr_cycle(survivor)
+    p = subprocess.run([solve, survivor, "--steps", str(more), "-q"], stderr=subprocess.PIPE, text=True)
+    if p.returncode != 0:
+        fail("restarting from the survivor %s failed (%d): %s" % (final, p.returncode, p.stderr))
+    restarted = checkpoints(run_dir)[-1]
+    straight = os.path.join(work, "straight")
+    os.makedirs(straight)
+    shutil.copyfile(os.path.join(run_dir, "0000.h5"), os.path.join(straight, "0000.h5"))
+    p = subprocess.run([solve, os.path.join(straight, "0000.h5"), "--steps", str(c + more), "-q"],
+                       stderr=subprocess.PIPE, text=True)
+    if p.returncode != 0:
+        fail("the uninterrupted run failed (%d): %s" % (p.returncode, p.stderr))
+    for name, label in ((final, "the survivor"), (restarted, "its restart")):
+        if not os.path.exists(os.path.join(straight, name)):
+            fail("the uninterrupted run wrote no %s (%s)" % (name, label))
+        diffs = differences(os.path.join(straight, name), os.path.join(run_dir, name))
+        if diffs:
+            fail("%s %s differs from the uninterrupted run's:\n  %s" % (label, name, "\n  ".join(diffs[:20])))
+    print("the survivor %s (cycle %d) and its restart %s (cycle %d) equal the uninterrupted run bit for bit"
+          % (final, c, restarted, attr_cycle(os.path.join(run_dir, restarted))))
 
 
 def run_sigterm(o, pre, solve, work):
@@ -211,7 +253,8 @@ def run_sigterm(o, pre, solve, work):
         if ss.returncode != 0:
             fail("%s: the uninterrupted run failed: %s" % (tag, ss.stderr))
         ref = os.path.join(straight, checkpoints(straight)[-1])
-        diffs = compare(ref, restarted)
+        # The stop wrote a checkpoint off the schedule, which output_index counts.
+        diffs = differences(ref, restarted, ignore=["/:output_index"])
         if attr_cycle(restarted) != stop_cycle + more or diffs:
             fail("%s: restart from cycle %d differs from the uninterrupted run: %s"
                  % (tag, stop_cycle, "; ".join(diffs[:10]) or "cycle %d" % attr_cycle(restarted)))
@@ -220,25 +263,6 @@ def run_sigterm(o, pre, solve, work):
               % (sig.name, stop_cycle, os.path.basename(last), "" if r is None else ", crater-post --verify ok",
                  stop_cycle + more))
     return 0
-
-
-def compare(pa, pb):
-    diffs = []
-    with h5py.File(pa, "r") as a, h5py.File(pb, "r") as b:
-        for k in ("cycle", "time", "dt", "next_output_time"):
-            if np.asarray(a.attrs[k]).tobytes() != np.asarray(b.attrs[k]).tobytes():
-                diffs.append("attribute %s: %r != %r" % (k, a.attrs[k], b.attrs[k]))
-        for top in ("fields", "fronts"):
-            na, nb = [], []
-            a[top].visititems(lambda n, x: na.append(n) if isinstance(x, h5py.Dataset) else None)
-            b[top].visititems(lambda n, x: nb.append(n) if isinstance(x, h5py.Dataset) else None)
-            if na != nb:
-                diffs.append("/%s datasets differ: %s vs %s" % (top, na, nb))
-            for n in set(na) & set(nb):
-                u, v = a[top][n][()], b[top][n][()]
-                if u.dtype != v.dtype or u.shape != v.shape or u.tobytes() != v.tobytes():
-                    diffs.append("/%s/%s differs" % (top, n))
-    return diffs
 
 
 def main():

@@ -1,20 +1,20 @@
 #!/usr/bin/python3
-"""Two checkpoints hold the same datasets, bit for bit, and the same cycle, time and dt."""
+"""Two checkpoints of a CE/SE run are the same bit for bit (tests/checkpoint_diff.py: every
+group, dataset and attribute, next_output_time among them), and they hold solver state."""
+import os
 import sys
 
 import h5py
-import numpy as np
 
-a, b = (h5py.File(p, "r") for p in sys.argv[1:3])
-names = []
-a.visit(lambda n: names.append(n) if isinstance(a[n], h5py.Dataset) else None)
-other = []
-b.visit(lambda n: other.append(n) if isinstance(b[n], h5py.Dataset) else None)
-assert sorted(names) == sorted(other), set(names) ^ set(other)
-assert any(n.startswith("fields/materials/") for n in names), "no solver state in the checkpoint"
-for n in names:
-    x, y = a[n][()], b[n][()]
-    assert x.shape == y.shape and x.tobytes() == y.tobytes(), f"{n} differs (max |diff| {np.max(np.abs(x - y))})"
-for k in ("cycle", "time", "dt", "output_index"):
-    assert a.attrs[k] == b.attrs[k], (k, a.attrs[k], b.attrs[k])
-print(f"identical: {len(names)} datasets, cycle {a.attrs['cycle']}")
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+from checkpoint_diff import count_objects, differences  # noqa: E402
+
+a, b = sys.argv[1:3]
+with h5py.File(a, "r") as f:
+    assert "fields/materials" in f, "no solver state in the checkpoint %s" % a
+    cycle = int(f.attrs["cycle"][0])
+diffs = differences(a, b)
+if diffs:
+    sys.exit("FAILED: %s and %s differ:\n  %s" % (a, b, "\n  ".join(diffs[:30])))
+groups, datasets, attributes = count_objects(a)
+print(f"identical: {groups} groups, {datasets} datasets, {attributes} attributes, cycle {cycle}")

@@ -10,9 +10,10 @@ MODE
                 that is not the last), to cycle 40 again, into a fresh folder
   chained       A: 40 steps straight; D: 40 steps in legs of 7 steps, each leg a new
                 process restarting from the previous leg's last checkpoint
-Each compares, for every checkpoint name both runs wrote, every dataset under /fields and
-/fronts (dtype, shape, bytes), the attributes of those datasets and groups, and the root
-attributes (cycle, time, dt and the schedule counters among them).
+Each compares, for every checkpoint name both runs wrote, the whole file as
+tests/checkpoint_diff.py does: every group and dataset (dtype, shape, bytes, filters) and
+every attribute of every object, the root's cycle, time, dt, output_index and
+next_output_time among them.
 """
 import argparse
 import os
@@ -22,7 +23,9 @@ import subprocess
 import sys
 
 import h5py
-import numpy as np
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+from checkpoint_diff import differences  # noqa: E402
 
 STEPS = 40
 CKPT = re.compile(r"^[0-9]{4,}\.h5$")
@@ -49,54 +52,9 @@ def cycle(path):
         return int(f.attrs["cycle"][0])
 
 
-def attrs_equal(a, b, where, diffs):
-    ka, kb = set(a.attrs.keys()), set(b.attrs.keys())
-    if ka != kb:
-        diffs.append("%s: attributes differ: %s" % (where, sorted(ka ^ kb)))
-    for k in sorted(ka & kb):
-        va, vb = np.asarray(a.attrs[k]), np.asarray(b.attrs[k])
-        if va.dtype != vb.dtype or va.shape != vb.shape or va.tobytes() != vb.tobytes():
-            diffs.append("%s attribute %s: %r != %r" % (where, k, a.attrs[k], b.attrs[k]))
-
-
-def objects(f, top):
-    out = {}
-    if top in f:
-        f[top].visititems(lambda name, obj: out.__setitem__(top + "/" + name, obj))
-    return out
-
-
-def compare(pa, pb):
+def compare(pa, pb, ignore=()):
     """Differences between two checkpoints, as a list of lines (empty: bit for bit equal)."""
-    diffs = []
-    with h5py.File(pa, "r") as a, h5py.File(pb, "r") as b:
-        attrs_equal(a, b, "/", diffs)
-        for k in ("cycle", "time", "dt"):
-            if k not in a.attrs:
-                diffs.append("root attribute %s is missing" % k)
-        for top in ("fields", "fronts"):
-            if top not in a or top not in b:
-                diffs.append("/%s is missing" % top)
-                continue
-            oa, ob = objects(a, top), objects(b, top)
-            if set(oa) != set(ob):
-                diffs.append("/%s: objects differ: %s" % (top, sorted(set(oa) ^ set(ob))))
-            for name in sorted(set(oa) & set(ob)):
-                x, y = oa[name], ob[name]
-                attrs_equal(x, y, "/" + name, diffs)
-                if isinstance(x, h5py.Dataset) != isinstance(y, h5py.Dataset):
-                    diffs.append("/%s: a dataset in one file only" % name)
-                elif isinstance(x, h5py.Dataset):
-                    u, v = x[()], y[()]
-                    if u.dtype != v.dtype or u.shape != v.shape:
-                        diffs.append("/%s: %s%s != %s%s" % (name, u.dtype, u.shape, v.dtype, v.shape))
-                    elif u.tobytes() != v.tobytes():
-                        bad = np.flatnonzero(u.view(np.uint8) != v.view(np.uint8))
-                        uf, vf = u.ravel(), v.ravel()
-                        i = bad[0] // u.dtype.itemsize
-                        diffs.append("/%s: %d of %d values differ, first at %d: %r != %r"
-                                     % (name, len(set(bad // u.dtype.itemsize)), u.size, i, uf[i], vf[i]))
-    return diffs
+    return differences(pa, pb, ignore)
 
 
 def compare_runs(a_dir, b_dir, label, required):
@@ -192,9 +150,9 @@ def main():
             k = cycle(os.path.join(d["A"], n))
             if k in by_cycle and k > 0:
                 common += 1
-                diffs = compare(os.path.join(d["A"], n), os.path.join(d["D"], by_cycle[k]))
                 # output_index counts the extra checkpoints of the legs, so it may differ.
-                diffs = [x for x in diffs if not x.startswith("/ attribute output_index")]
+                diffs = compare(os.path.join(d["A"], n), os.path.join(d["D"], by_cycle[k]),
+                                ignore=["/:output_index"])
                 if diffs:
                     failed += 1
                     print("FAILED: D %s (cycle %d) differs from A's %s:\n  %s" % (by_cycle[k], k, n, "\n  ".join(diffs[:20])))
