@@ -31,7 +31,9 @@ def _objects(f):
 
 
 def _show(value):
-    text = repr(value)
+    v = np.asarray(value)
+    # Floats in their shortest round-trip form, so that one ulp shows.
+    text = np.array2string(v, precision=17, floatmode="unique") if v.dtype.kind == "f" else repr(value)
     return text if len(text) <= 80 else text[:77] + "..."
 
 

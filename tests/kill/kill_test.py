@@ -253,7 +253,8 @@ def run_sigterm(o, pre, solve, work):
         if ss.returncode != 0:
             fail("%s: the uninterrupted run failed: %s" % (tag, ss.stderr))
         ref = os.path.join(straight, checkpoints(straight)[-1])
-        # The stop wrote a checkpoint off the schedule, which output_index counts.
+        # A stop between scheduled outputs writes a checkpoint off the schedule, which
+        # output_index counts (the uninterrupted run has no such one).
         diffs = differences(ref, restarted, ignore=["/:output_index"])
         if attr_cycle(restarted) != stop_cycle + more or diffs:
             fail("%s: restart from cycle %d differs from the uninterrupted run: %s"
