@@ -39,8 +39,10 @@ std::string data_array(const std::string& name, const char* type, int components
   std::memcpy(buf.data(), &nbytes, 8);
   if (!v.empty()) std::memcpy(buf.data() + 8, v.data(), nbytes);
   std::ostringstream os;
+  // NumberOfTuples: without it VTK reads FieldData arrays (TIME, CYCLE) as empty.
   os << "        <DataArray type=\"" << type << "\" Name=\"" << name << "\" NumberOfComponents=\""
-     << components << "\" format=\"binary\">" << base64(buf.data(), buf.size()) << "</DataArray>\n";
+     << components << "\" NumberOfTuples=\"" << v.size() / std::size_t(components) << "\" format=\"binary\">"
+     << base64(buf.data(), buf.size()) << "</DataArray>\n";
   return os.str();
 }
 

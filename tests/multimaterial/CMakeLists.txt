@@ -18,3 +18,12 @@ mm_test(taylor_coarse taylor ${CMAKE_CURRENT_SOURCE_DIR})
 mm_test(side_wall side_wall ${CMAKE_CURRENT_SOURCE_DIR})
 mm_test(friction friction ${CMAKE_CURRENT_SOURCE_DIR})
 mm_test(restart_bit_for_bit restart ${PROJECT_SOURCE_DIR}/tests/pipeline)
+# The ParaView files of taylor_coarse's run, read back by VTK: the per-material physical
+# arrays, NaN outside the body, plausible von Mises, the CE/SE unknowns only with --raw.
+add_test(NAME multimaterial.taylor_paraview
+         COMMAND ${SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_vti.py --bin ${CRATER_BIN}
+                 --scene ${MM_SCENES}/taylor.toml --materials ${PROJECT_SOURCE_DIR}/data/materials.toml
+                 --run ${MM_OUT}/taylor/run --post ${MM_OUT}/taylor/post --work ${MM_OUT}/taylor_paraview)
+set_tests_properties(multimaterial.taylor_coarse PROPERTIES FIXTURES_SETUP mm_taylor_run)
+set_tests_properties(multimaterial.taylor_paraview PROPERTIES FIXTURES_REQUIRED mm_taylor_run
+                     ENVIRONMENT "OMP_WAIT_POLICY=passive;OMP_NUM_THREADS=2")
