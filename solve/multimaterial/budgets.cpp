@@ -45,10 +45,25 @@ std::vector<MaterialBudget> budgets(const Grid& g, const std::vector<Material>& 
   return out;
 }
 
-std::vector<double> budget_row(double t, double cycle, const std::vector<MaterialBudget>& bs) {
+std::vector<double> budget_row(double t, double cycle, const std::vector<MaterialBudget>& bs,
+                               const std::vector<std::array<double, 5>>& outflow) {
   std::vector<double> row = {t, cycle};
   for (const auto& b : bs) row.insert(row.end(), {b.mass, b.momentum_x, b.momentum_y, b.energy, b.kinetic});
+  std::array<double, 5> total{};
+  for (const auto& o : outflow) {
+    row.insert(row.end(), o.begin(), o.end());
+    for (std::size_t k = 0; k < o.size(); ++k) total[k] += o[k];
+  }
+  row.insert(row.end(), total.begin(), total.end());
   return row;
+}
+
+std::vector<std::array<double, 5>> outflow_of_row(const std::vector<double>& row, std::size_t materials) {
+  std::vector<std::array<double, 5>> out(materials);
+  const std::size_t start = 2 + 5 * (materials + 1);
+  for (std::size_t q = 0; q < materials; ++q)
+    for (std::size_t k = 0; k < 5; ++k) out[q][k] = row.at(start + 5 * q + k);
+  return out;
 }
 
 std::vector<std::string> budget_columns(const std::vector<Material>& mats) {
@@ -56,8 +71,10 @@ std::vector<std::string> budget_columns(const std::vector<Material>& mats) {
   std::vector<std::string> who;
   for (const auto& m : mats) who.push_back(m.name);
   who.push_back("total");
-  for (const auto& w : who)
-    for (const char* q : {"mass", "momentum_x", "momentum_y", "energy", "kinetic"}) c.push_back(w + "_" + q);
+  for (const char* prefix : {"", "outflow_"})
+    for (const auto& w : who)
+      for (const char* q : {"mass", "momentum_x", "momentum_y", "energy", "kinetic"})
+        c.push_back(w + "_" + prefix + q);
   return c;
 }
 

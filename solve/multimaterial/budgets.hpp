@@ -2,6 +2,7 @@
 // Stage "budgets": per material and in total, mass, momentum, energy and kinetic energy
 // integrated over the material's region (the r-weighted solution-element moments of the
 // vertices, weighted by a smoothed Heaviside of the level set), one row per step.
+#include <array>
 #include <string>
 #include <vector>
 
@@ -20,9 +21,13 @@ MaterialBudget budget_of(const Grid& g, const Material& m, const std::vector<dou
 // Per material (with its own level set, smoothed), then the total.
 std::vector<MaterialBudget> budgets(const Grid& g, const std::vector<Material>& mats);
 // Row of the log: time, cycle, then per material and the total: mass, momentum_x,
-// momentum_y, energy, kinetic.
-std::vector<double> budget_row(double t, double cycle, const std::vector<MaterialBudget>& b);
+// momentum_y, energy, kinetic; then per material and the total the same five as
+// outflow_<q>: what has left through the open sides since t = 0 (boundary_outflow.hpp).
+std::vector<double> budget_row(double t, double cycle, const std::vector<MaterialBudget>& b,
+                               const std::vector<std::array<double, 5>>& outflow);
 std::vector<std::string> budget_columns(const std::vector<Material>& mats);
+// The outflow totals of a log row (per material), the inverse of budget_row's tail.
+std::vector<std::array<double, 5>> outflow_of_row(const std::vector<double>& row, std::size_t materials);
 
 // Per-step budget rows since the last checkpoint: the checkpoint's time series
 // /series/multimaterial/budget (columns: budget_columns), so that a restart reproduces

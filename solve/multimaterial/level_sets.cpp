@@ -25,15 +25,20 @@ Grid vertex_grid(const Grid& g) {
 // the face a body presses against the wall is no interface (the wall is a mirror: the
 // body continues into its image), and the faces meeting the wall continue straight
 // through it. Without this the vertices on the wall, at distance 0 from the pressed face,
-// would be filled as a free surface and the body would let go of the wall.
+// would be filled as a free surface and the body would let go of the wall. On an open
+// (outflow) side the same holds for another reason: a body that reaches it goes on beyond
+// the grid, so the face its markers were clamped to is no surface either (the solver's
+// outflow condition carries the material out; a free-surface fill there reflected it, and
+// its boundary vertices counted half in the budgets, so half of what left went unaccounted).
 Front wall_extended(const Front& f, const Grid& g, const SideRules& sides, double offset) {
   Front e = f;
   const double tol = 1e-6 * g.hmin();
+  auto extend = [&](int side) { return sides.wall[std::size_t(side)] || sides.open[std::size_t(side)]; };
   for (std::size_t k = 0; k < e.size(); ++k) {
-    if (sides.wall[0] && e.x[k] <= g.lower[0] + tol) e.x[k] = g.lower[0] - offset;
-    if (sides.wall[1] && e.x[k] >= g.upper[0] - tol) e.x[k] = g.upper[0] + offset;
-    if (sides.wall[2] && e.y[k] <= g.lower[1] + tol) e.y[k] = g.lower[1] - offset;
-    if (sides.wall[3] && e.y[k] >= g.upper[1] - tol) e.y[k] = g.upper[1] + offset;
+    if (extend(0) && e.x[k] <= g.lower[0] + tol) e.x[k] = g.lower[0] - offset;
+    if (extend(1) && e.x[k] >= g.upper[0] - tol) e.x[k] = g.upper[0] + offset;
+    if (extend(2) && e.y[k] <= g.lower[1] + tol) e.y[k] = g.lower[1] - offset;
+    if (extend(3) && e.y[k] >= g.upper[1] - tol) e.y[k] = g.upper[1] + offset;
     // Two bodies that touch share a face; where that face runs along a row of vertices
     // both level sets are exactly 0 there and the vertex belongs to neither. A shift far
     // below any length of the problem (the same for every front) gives each such vertex

@@ -52,6 +52,7 @@ SideRules SideRules::of(const cese::Boundaries& bc) {
     const cese::Boundary b = bc[std::size_t(k)].kind;
     r.wall[std::size_t(k)] = b == cese::Boundary::slip_wall || b == cese::Boundary::mirror;
     r.mirror[std::size_t(k)] = r.wall[std::size_t(k)] || b == cese::Boundary::axis;
+    r.open[std::size_t(k)] = b == cese::Boundary::outflow;
   }
   return r;
 }

@@ -36,6 +36,7 @@ std::vector<Material> build_materials(const Scene& scene, const Grid& grid);
 struct SideRules {
   std::array<bool, 4> wall{};    // a rigid wall: markers stay on it, a face on it is no interface
   std::array<bool, 4> mirror{};  // a wall or the axis: zero normal velocity, mirror ghosts
+  std::array<bool, 4> open{};    // outflow: a body on it continues beyond the grid
   static SideRules of(const cese::Boundaries& bc);
 };
 

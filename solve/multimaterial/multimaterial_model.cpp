@@ -12,7 +12,8 @@ namespace crater::multimaterial {
 MultiModel::MultiModel(const Scene& scene)
     : scene_(scene), grid_(scene.grid), sides_(SideRules::of(scheme_boundaries(scene))),
       mats_(build_materials(scene, grid_)), level_sets_(scene, grid_, sides_),
-      coupling_(make_coupling(scene, grid_)), motion_(scene, grid_, sides_) {
+      coupling_(make_coupling(scene, grid_)), motion_(scene, grid_, sides_),
+      outflow_(grid_, scheme_boundaries(scene), mats_.size()) {
   if (scene.diagnostics.step_budgets) diagnostics_ = std::make_unique<StepDiagnostics>(scene, grid_);
   build_stages();
 }
@@ -31,7 +32,9 @@ void MultiModel::build_stages() {
   add("coupling", [this](StepContext&) { fill(); });
   if (diagnostics_) add("diagnostics: after coupling", [this](StepContext&) { diagnostics_->after_coupling(mats_); });
   add("front velocity", [this](StepContext&) { motion_.start(mats_); });
+  if (outflow_.any_open_side()) add("boundary outflow: before march", [this](StepContext&) { outflow_.before_march(mats_); });
   add("march", [this](StepContext& c) { march(c); });
+  if (outflow_.any_open_side()) add("boundary outflow", [this](StepContext& c) { outflow_.after_march(mats_, c.dt); });
   add("exchange", [this](StepContext& c) { coupling_->exchange(mats_, c.dt); });
   if (diagnostics_) add("diagnostics: after march", [this](StepContext&) { diagnostics_->after_march(mats_); });
   add("front motion", [this](StepContext& c) { motion_.advance(c.s.fronts, mats_, c.t, c.dt); });
@@ -42,7 +45,7 @@ void MultiModel::build_stages() {
   if (diagnostics_)
     add("diagnostics: after step", [this](StepContext& c) { diagnostics_->after_step(mats_, c.s.fronts, c.t + c.dt); });
   add("budgets", [this](StepContext& c) {
-    log_.append(budget_row(c.t + c.dt, double(c.s.header.cycle + 1), budgets()));
+    log_.append(budget_row(c.t + c.dt, double(c.s.header.cycle + 1), budgets(), outflow_.totals()));
   });
   stage_seconds_.assign(stages_.size(), 0.0);
 }
@@ -111,7 +114,12 @@ void MultiModel::set_initial(RunState& s) {
   phi_valid_ = true;
   // Row 0 of the budget log: the initial state.
   log_.flushed = true;
-  log_.append(budget_row(0.0, 0.0, budgets()));
+  log_.append(budget_row(0.0, 0.0, budgets(), outflow_.totals()));
+}
+
+void MultiModel::resume_outflow() {
+  const auto rows = log_.rows();
+  if (!rows.empty()) outflow_.restore(outflow_of_row(rows.back(), mats_.size()));
 }
 
 void MultiModel::fill() { counts_ = coupling_->fill(mats_); }

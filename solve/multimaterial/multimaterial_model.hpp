@@ -9,7 +9,8 @@
 //   coupling        coupling.hpp      ghost states outside each region ([interfaces] coupling;
 //                                     today the modified ghost fluid, ghost_fluid.cpp)
 //   front velocity  front_motion.hpp  the node velocities at the start of the step
-//   march           (here)            every material's solver over the rows it occupies
+//   march           (here)            every material's solver over the rows it occupies,
+//                   boundary_outflow.hpp  with the fluxes through the open sides around it
 //   exchange        coupling.hpp      what a conservative coupling corrects after the march
 //   front motion    front_motion.hpp  the fronts moved with the mean node velocity
 //   level sets      level_sets.hpp    of the moved fronts
@@ -24,6 +25,7 @@
 #include <vector>
 
 #include "core/run_state.hpp"
+#include "solve/multimaterial/boundary_outflow.hpp"
 #include "solve/multimaterial/budgets.hpp"
 #include "solve/multimaterial/coupling.hpp"
 #include "solve/multimaterial/diagnostics.hpp"
@@ -59,6 +61,8 @@ class MultiModel {
   const std::vector<Material>& materials() const { return mats_; }
   std::vector<Material>& materials() { return mats_; }
   BudgetLog& log() { return log_; }
+  // Continues the outflow totals from the last row of the log read from a checkpoint.
+  void resume_outflow();
   const BudgetLog& log() const { return log_; }
   // Ghost vertices of the last coupling fill: in contact / free.
   long contact_vertices() const { return counts_.contact; }
@@ -86,6 +90,7 @@ class MultiModel {
   LevelSets level_sets_;
   std::unique_ptr<InterfaceCoupling> coupling_;
   FrontMotion motion_;
+  BoundaryOutflow outflow_;
   std::unique_ptr<StepDiagnostics> diagnostics_;  // null unless the scene asks
   BudgetLog log_;
   CouplingCounts counts_;

@@ -17,8 +17,10 @@ class MultiStepper : public Stepper {
       mat.solver->set_time(s.header.time);
       mat.solver->set_cycle(s.header.cycle);
     }
-    // The state was just read from (or written as) a checkpoint: the next step starts a
-    // new budget log, as it does after every checkpoint of an uninterrupted run.
+    // The state was just read from (or written as) a checkpoint: the outflow totals go on
+    // from its last budget row, and the next step starts a new budget log, as it does
+    // after every checkpoint of an uninterrupted run.
+    model_->resume_outflow();
     model_->log().flushed = true;
   }
   double stable_dt(double) const override { return model_->stable_dt(cfl_); }

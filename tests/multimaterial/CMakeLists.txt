@@ -17,6 +17,7 @@ mm_test(block_translate block ${CMAKE_CURRENT_SOURCE_DIR})
 mm_test(taylor_coarse taylor ${CMAKE_CURRENT_SOURCE_DIR})
 mm_test(side_wall side_wall ${CMAKE_CURRENT_SOURCE_DIR})
 mm_test(friction friction ${CMAKE_CURRENT_SOURCE_DIR})
+mm_test(outflow outflow ${CMAKE_CURRENT_SOURCE_DIR})
 mm_test(restart_bit_for_bit restart ${PROJECT_SOURCE_DIR}/tests/pipeline)
 # The ParaView files of taylor_coarse's run, read back by VTK: the per-material physical
 # arrays, NaN outside the body, plausible von Mises, the CE/SE unknowns only with --raw.
