@@ -1,8 +1,10 @@
 # make taylor: OFHC copper cylinders on a rigid wall (pipelines/multimaterial/taylor.toml),
 # case A (Johnson & Cook 1983: 25.4 mm x 7.62 mm, 190 m/s) and case B (Wilkins & Guinan
 # 1973: 23.47 mm x 7.62 mm, 210 m/s, T0 = 298 K), each at three resolutions, stage by
-# stage; writes runs/taylor/{A,B}/summary.json (final_length_mm, footprint_diameter_mm,
-# outlines CSV + PNG, budgets) and runs/taylor/summary.json (both cases).
+# stage; crater-post --metrics taylor measures (final_length_mm, footprint_diameter_mm,
+# outlines CSV, budgets, convergence; the experiments in taylor-{A,B}.toml) and
+# pipelines/multimaterial/taylor.py draws: runs/taylor/{A,B}/{summary.json,outline_*.csv,
+# budget.csv,*.png,paraview/} and runs/taylor/summary.json (both cases).
 # make taylor-coarse: case A at the coarsest level only (about 20-60 s), with ParaView files
 # and plots in runs/taylor-coarse/ (the default pipeline of make run).
 TAYLOR_SCENE := pipelines/multimaterial/taylor.toml
@@ -29,12 +31,10 @@ $(TAYLOR_DIR)/%/done: $(TAYLOR_DIR)/%/0000.h5
 	@last=$$(ls $(@D)/[0-9]*.h5 | sort | tail -n 1); \
 	  $(BIN)/crater-solve $$last -q && touch $@
 
-$(TAYLOR_DIR)/A/summary.json: $(foreach n,$(TAYLOR_LEVELS),$(TAYLOR_DIR)/A/n$(n)/done)
-	@$(BIN)/crater-post $(TAYLOR_DIR)/A/n$(lastword $(TAYLOR_LEVELS)) -o $(TAYLOR_DIR)/A/post --case taylor -q
-	@$(PY) pipelines/multimaterial/taylor.py --out $(@D) --case A $(foreach n,$(TAYLOR_LEVELS),$(TAYLOR_DIR)/A/n$(n))
-$(TAYLOR_DIR)/B/summary.json: $(foreach n,$(TAYLOR_LEVELS),$(TAYLOR_DIR)/B/n$(n)/done)
-	@$(BIN)/crater-post $(TAYLOR_DIR)/B/n$(lastword $(TAYLOR_LEVELS)) -o $(TAYLOR_DIR)/B/post --case taylor -q
-	@$(PY) pipelines/multimaterial/taylor.py --out $(@D) --case B --L0 23.47e-3 --V 210 $(foreach n,$(TAYLOR_LEVELS),$(TAYLOR_DIR)/B/n$(n))
+$(TAYLOR_DIR)/%/summary.json: $(foreach n,$(TAYLOR_LEVELS),$(TAYLOR_DIR)/%/n$(n)/done)
+	@$(BIN)/crater-post $(foreach n,$(TAYLOR_LEVELS),$(@D)/n$(n)) -o $(@D) --case taylor --metrics taylor \
+	  --reference pipelines/multimaterial/taylor-$*.toml -q
+	@$(PY) pipelines/multimaterial/taylor.py $(@D)
 
 $(TAYLOR_DIR)/summary.json: $(TAYLOR_DIR)/A/summary.json $(TAYLOR_DIR)/B/summary.json
 	@$(PY) -c "import json,sys; a,b=[json.load(open(p)) for p in sys.argv[1:3]]; \
@@ -43,7 +43,7 @@ $(TAYLOR_DIR)/summary.json: $(TAYLOR_DIR)/A/summary.json $(TAYLOR_DIR)/B/summary
 	@echo "taylor: $@"
 
 # The coarse case A, for make run: ParaView files (runs/taylor-coarse/paraview/taylor-coarse.pvd),
-# the outline and budget plots.
+# the outline and budget plots, the figures of case A.
 $(RUNS)/taylor-coarse/n40/scene.toml: $(TAYLOR_SCENE)
 	@mkdir -p $(@D)
 	@sed -e "s/^cells = .*/cells = [40, 104]/" $< > $@
@@ -53,5 +53,6 @@ $(RUNS)/taylor-coarse/n40/done: $(RUNS)/taylor-coarse/n40/0000.h5
 	@last=$$(ls $(@D)/[0-9]*.h5 | sort | tail -n 1); \
 	  $(BIN)/crater-solve $$last -q && touch $@
 $(RUNS)/taylor-coarse/summary.json: $(RUNS)/taylor-coarse/n40/done
-	@$(BIN)/crater-post $(RUNS)/taylor-coarse/n40 -o $(RUNS)/taylor-coarse --case taylor-coarse -q
-	@$(PY) pipelines/multimaterial/taylor.py --out $(RUNS)/taylor-coarse --case A $(RUNS)/taylor-coarse/n40
+	@$(BIN)/crater-post $(RUNS)/taylor-coarse/n40 -o $(RUNS)/taylor-coarse --case taylor-coarse --metrics taylor \
+	  --reference pipelines/multimaterial/taylor-A.toml -q
+	@$(PY) pipelines/multimaterial/taylor.py $(RUNS)/taylor-coarse

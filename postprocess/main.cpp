@@ -1,7 +1,10 @@
 // crater-post: checkpoints -> ParaView files, metrics, plots.
-//   crater-post RUN_DIR [RUN_DIR ...] [-o OUT] [--case NAME] [--no-vtk] [--no-plot] [-q]
+//   crater-post RUN_DIR [RUN_DIR ...] [-o OUT] [--case NAME] [--metrics NAME] [--reference FILE]
+//               [--no-vtk] [--no-plot] [-q]
 //     one RUN_DIR per resolution; summary.json gets one level each, the finest level
 //     gets the ParaView files (OUT/paraview/NAME.pvd), history.csv and the plots.
+//     Multimaterial runs: the materials' budgets per level and OUT/budget.csv, and the
+//     figures of a metrics family (--metrics, postprocess/metrics/case_metrics.hpp).
 //   crater-post --verify FILE.h5 [...]   reads every dataset (checksums), exit 0 or 2.
 #include <algorithm>
 #include <cstdio>
@@ -19,6 +22,7 @@
 #include "core/run_state.hpp"
 #include "postprocess/hydro_metrics.hpp"
 #include "postprocess/kinematic_metrics.hpp"
+#include "postprocess/metrics/case_metrics.hpp"
 #include "postprocess/multimaterial_fields.hpp"
 #include "postprocess/run_folder.hpp"
 #include "postprocess/vtk_export.hpp"
@@ -33,13 +37,18 @@ struct Options {
   std::vector<std::string> inputs;
   std::string out;
   std::string case_name;
+  MetricsRequest metrics;
   bool vtk = true, plot = true, quiet = false, verify = false;
 };
 
 void usage(FILE* out) {
   std::fprintf(out,
-               "usage: crater-post RUN_DIR [RUN_DIR ...] [-o OUT] [--case NAME] [--no-vtk] [--no-plot] [-q]\n"
-               "       crater-post --verify CHECKPOINT [...]\n");
+               "usage: crater-post RUN_DIR [RUN_DIR ...] [-o OUT] [--case NAME] [--metrics NAME] [--reference FILE]\n"
+               "                   [--no-vtk] [--no-plot] [-q]\n"
+               "       crater-post --verify CHECKPOINT [...]\n"
+               "  --metrics NAME    figures of a multimaterial case:");
+  for (const auto& f : metrics_families()) std::fprintf(out, " %s", f.c_str());
+  std::fprintf(out, "\n  --reference FILE  a TOML file of what the case is compared with (measured figures)\n");
 }
 
 Json metrics_json(const BodyMetrics& m) {
@@ -122,6 +131,10 @@ int post(const Options& o0) {
   const std::string name = o.case_name.empty() ? finals[order.back()].second.scene.name : o.case_name;
   if (o.out.empty()) o.out = "runs/" + name;
   fs::create_directories(o.out);
+  const bool multimaterial = finals[order.back()].second.scene.solver.mode == "multimaterial";
+  if (!multimaterial && !o.metrics.family.empty())
+    throw InputError("--metrics " + o.metrics.family + ": needs a multimaterial run");
+  CaseMetrics case_metrics(o.metrics, o.out);
 
   Json summary = Json::object();
   summary["case"] = name;
@@ -154,6 +167,7 @@ int post(const Options& o0) {
       lv["metrics"] = hm;
     } else {
       lv["metrics"] = bodies;
+      if (s.scene.solver.mode == "multimaterial") case_metrics.add_level(lv["metrics"], runs[k], s);
     }
     levels.push(lv);
     if (!o.quiet && s.scene.solver.mode == "hydro") {
@@ -174,6 +188,7 @@ int post(const Options& o0) {
   ref["exact"] = "initial shape mapped by the exact flow map (translation, rotation; reversed fields at their return time)";
   ref["l1_error"] = "area of the symmetric difference between front and exact shape, divided by the exact length (Wu et al. 2014 eq. 32)";
   summary["reference"] = ref;
+  if (multimaterial) case_metrics.finish(summary);
   write_text_atomic(o.out + "/summary.json", summary.dump());
   export_finest(runs[order.back()], o, name);
   if (finals[order.back()].second.scene.solver.mode == "hydro")
@@ -205,6 +220,8 @@ int main(int argc, char** argv) {
       else if (a == "--verify") o.verify = true;
       else if (a == "-o") o.out = value("-o");
       else if (a == "--case") o.case_name = value("--case");
+      else if (a == "--metrics") o.metrics.family = value("--metrics");
+      else if (a == "--reference") o.metrics.reference = value("--reference");
       else if (a == "--no-vtk") o.vtk = false;
       else if (a == "--no-plot") o.plot = false;
       else if (a == "-q") o.quiet = true;

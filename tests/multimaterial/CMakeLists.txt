@@ -1,7 +1,8 @@
 # Multimaterial mode (solve/multimaterial) through the stages, coarse levels of the
 # pipelines (seconds each): impact-1d plateaus and separation against the exact impedance
 # match, a block translating through void, the coarse Taylor cylinder, a body on a side wall,
-# friction against none in a sliding contact, restart bit for bit.
+# friction against none in a sliding contact, restart bit for bit, the materials' budgets
+# labelled with the right bodies (names out of alphabetical order).
 set(MM_SCENES ${PROJECT_SOURCE_DIR}/pipelines/multimaterial)
 set(MM_OUT ${CMAKE_CURRENT_BINARY_DIR})
 # multimaterial.NAME runs SCRIPT.sh BIN SCENES OUT PYTHON HELPERS (HELPERS: the folder of
@@ -18,3 +19,4 @@ mm_test(taylor_coarse taylor ${CMAKE_CURRENT_SOURCE_DIR})
 mm_test(side_wall side_wall ${CMAKE_CURRENT_SOURCE_DIR})
 mm_test(friction friction ${CMAKE_CURRENT_SOURCE_DIR})
 mm_test(restart_bit_for_bit restart ${PROJECT_SOURCE_DIR}/tests/pipeline)
+mm_test(material_labels labels ${CMAKE_CURRENT_SOURCE_DIR})

@@ -5,4 +5,5 @@ bin=$1 scenes=$2 out=$3 py=$4 here=$5
 rm -rf "$out" && mkdir -p "$out"
 "$bin/crater-pre" "$scenes/block.toml" -o "$out/run" -q
 "$bin/crater-solve" "$out/run/0000.h5" -q
-"$py" "$here/check.py" block "$out/run"
+"$bin/crater-post" "$out/run" -o "$out/post" -q --no-vtk --no-plot
+"$py" "$here/check.py" block "$out"

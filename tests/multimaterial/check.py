@@ -1,12 +1,16 @@
 #!/usr/bin/python3
-"""Checks of the multimaterial coarse runs; bounds from the measured levels (see below)."""
+"""Checks of the multimaterial coarse runs; bounds from the measured levels (see below).
+Budgets come from crater-post (budget.csv, summary.json), fronts from the checkpoints."""
+import csv
 import json
+import math
 import os
 import sys
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "../../pipelines/multimaterial"))
-import mmio  # noqa: E402
-import numpy as np  # noqa: E402
+import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import checkpoints as ck  # noqa: E402
 
 # Bounds, from the measured coarse levels (this machine, build-mm, the commit that added
 # them): impact-1d at 240 cells: max plateau error 0.0093 % (0.003 % at 480); separation at
@@ -32,8 +36,21 @@ SIDE_WALL_MASS = 0.05
 FRICTIONLESS_DRAG = 3.0
 FRICTION_DRAG = 10.0
 
+# Labels (two_bodies.toml, t = 0): every material's mass from crater-post against its body's
+# rho * volume. Measured (the smoothed Heaviside of the budgets, second order in h): at
+# 40 x 80 steel +0.30 %, arne +1.27 % (at 20 x 40: +1.19 %, +5.03 %). The two masses
+# differ by a factor of 10.6, so swapped labels miss by about 90 %.
+LABEL_MASS = 0.02
+
 what, path = sys.argv[1], sys.argv[2]
 fails = []
+
+
+def budget(post_dir):
+    """crater-post's budget.csv as columns by name."""
+    with open(os.path.join(post_dir, "budget.csv")) as f:
+        rows = list(csv.reader(f))
+    return {name: np.array([float(r[k]) for r in rows[1:]]) for k, name in enumerate(rows[0])}, rows[0]
 
 
 def need(ok, msg):
@@ -51,17 +68,18 @@ if what == "impact_1d":
     need(m["gap_at_end_m"] > 5e-4, "gap at the end %.3g m > 0.5 mm" % m["gap_at_end_m"])
     need(m["total_mass_change_max_rel"] < 2e-3, "mass change max %.2e < 2e-3" % m["total_mass_change_max_rel"])
 elif what == "block":
-    cps = mmio.checkpoints(path)
-    x0, y0, _ = mmio.fronts(cps[0])["block"]
-    x1, y1, _ = mmio.fronts(cps[-1])["block"]
-    t = float(np.ravel(mmio.header(cps[-1])["time"])[0])
+    cps = ck.checkpoints(os.path.join(path, "run"))
+    x0, y0 = ck.fronts(cps[0])["block"]
+    x1, y1 = ck.fronts(cps[-1])["block"]
+    t = ck.time(cps[-1])
     shift = x1.mean() - x0.mean()
     need(abs(shift - 500.0 * t) < 1e-9, "front translated by v t (%.9g vs %.9g m)" % (shift, 500 * t))
     need(abs(y1.min() - y0.min()) < 1e-12 and abs(y1.max() - y0.max()) < 1e-12, "no motion across the flow")
-    b = mmio.budget_series(path)
-    need(np.max(np.abs(b[:, 2] / b[0, 2] - 1)) < 2e-3, "mass within 0.2 %% along the way (max %.2e)" % np.max(np.abs(b[:, 2] / b[0, 2] - 1)))
-    need(abs(b[-1, 2] / b[0, 2] - 1) < 1e-10, "mass back to round-off at whole-cell shifts (%.2e)" % abs(b[-1, 2] / b[0, 2] - 1))
-    need(abs(b[-1, 5] / b[0, 5] - 1) < 1e-10, "energy conserved (%.2e)" % abs(b[-1, 5] / b[0, 5] - 1))
+    b, _ = budget(os.path.join(path, "post"))
+    m, e = b["total_mass_kg"], b["total_energy_j"]
+    need(np.max(np.abs(m / m[0] - 1)) < 2e-3, "mass within 0.2 %% along the way (max %.2e)" % np.max(np.abs(m / m[0] - 1)))
+    need(abs(m[-1] / m[0] - 1) < 1e-10, "mass back to round-off at whole-cell shifts (%.2e)" % abs(m[-1] / m[0] - 1))
+    need(abs(e[-1] / e[0] - 1) < 1e-10, "energy conserved (%.2e)" % abs(e[-1] / e[0] - 1))
 elif what == "taylor":
     m = json.load(open(path))["levels"][0]["metrics"]
     need(m["kinetic_end_pct"] < 1.0, "comes to rest: kinetic energy %.3f %% of initial" % m["kinetic_end_pct"])
@@ -72,26 +90,46 @@ elif what == "taylor":
     need(abs(m["mass_change_end_pct"]) < TAYLOR_MASS,
          "mass change %.3f %%" % m["mass_change_end_pct"])
 elif what == "side_wall":
-    cps = mmio.checkpoints(path)
-    with mmio.h5py.File(cps[-1], "r") as f:
-        upper = float(np.ravel(f["grid"].attrs["upper"])[0])
-        h = float(np.ravel(f["grid"].attrs["spacing"])[0])
-    x0, _, _ = mmio.fronts(cps[0])["tube"]
-    x1, _, _ = mmio.fronts(cps[-1])["tube"]
+    cps = ck.checkpoints(os.path.join(path, "run"))
+    g = ck.grid(cps[-1])
+    upper, h = float(g["upper"][0]), float(g["spacing"][0])
+    x0, _ = ck.fronts(cps[0])["tube"]
+    x1, _ = ck.fronts(cps[-1])["tube"]
     on0, near1 = np.sum(x0 == upper), np.sum(x1 > upper - 0.01 * h)
     need(on0 > 0 and np.all(x1[x1 > upper - 0.01 * h] == upper),
          "the tube's markers on the wall stay on it (%d at the start, %d near it at the end)" % (on0, near1))
-    b = mmio.budget_series(path)
-    dm = 100 * np.max(np.abs(b[:, -5] / b[0, -5] - 1))
+    b, _ = budget(os.path.join(path, "post"))
+    dm = 100 * np.max(np.abs(b["total_mass_kg"] / b["total_mass_kg"][0] - 1))
     need(dm < SIDE_WALL_MASS, "total mass within %.2f %% (max %.4f %%)" % (SIDE_WALL_MASS, dm))
 elif what == "friction":
-    def drag(run):
-        b = mmio.budget_series(run)
-        ix = {c: i for i, c in enumerate(mmio.budget_columns(mmio.materials(mmio.checkpoints(run)[0])))}
-        return 100 * np.max(np.abs(b[:, ix["tubecu_momentum_y"]])) / abs(b[0, ix["cu_momentum_y"]])
+    def drag(post):
+        b, _ = budget(post)
+        return 100 * np.max(np.abs(b["tubecu_momentum_z_kg_m_s"])) / abs(b["cu_momentum_z_kg_m_s"][0])
     d0, d1 = drag(path), drag(sys.argv[3])
     need(d0 < FRICTIONLESS_DRAG, "frictionless: the tube takes %.2f %% of the rod's momentum (< %g)" % (d0, FRICTIONLESS_DRAG))
     need(d1 > FRICTION_DRAG, "mu = 0.3: the rod drags the tube, %.2f %% of its momentum (> %g)" % (d1, FRICTION_DRAG))
+elif what == "labels":
+    # The bodies of two_bodies.toml: a plate r < 8 mm, 2 < z < 6 mm of steel (7850 kg/m3),
+    # listed first, and a cylinder r < 2 mm, 9 < z < 15 mm of "arne" (7800 kg/m3).
+    exact = {"steel": 7850.0 * math.pi * 8e-3**2 * 4e-3, "arne": 7800.0 * math.pi * 2e-3**2 * 6e-3}
+    lv = json.load(open(os.path.join(path, "summary.json")))["levels"][0]["metrics"]
+    mats = lv["materials"]
+    need(list(mats) == ["steel", "arne"], "summary lists the materials in the model's order: %s" % list(mats))
+    need("axisymmetric" in lv["materials_geometry"], "geometry named: %s" % lv["materials_geometry"])
+    b, cols = budget(path)
+    need(cols[2] == "steel_mass_kg" and cols[7] == "arne_mass_kg", "budget.csv columns in the model's order: %s" % cols[2:12:5])
+    for name, m_exact in exact.items():
+        m0 = mats[name]["initial"]["mass_kg"]
+        need(abs(m0 / m_exact - 1) < LABEL_MASS,
+             "%s: initial mass %.6g kg against rho V = %.6g kg (%.3f %%)" % (name, m0, m_exact, 100 * (m0 / m_exact - 1)))
+        # summary.json holds 10 significant digits.
+        need(abs(b[name + "_mass_kg"][0] / m0 - 1) < 1e-9, "%s: budget.csv starts at the summary's initial mass" % name)
+    p0 = mats["arne"]["initial"]["momentum_z_kg_m_s"]
+    need(abs(p0 / (-100.0 * mats["arne"]["initial"]["mass_kg"]) - 1) < 1e-9 and mats["steel"]["initial"]["momentum_z_kg_m_s"] == 0,
+         "the moving body's momentum is arne's: %.6g kg m/s" % p0)
+    total = lv["materials_total"]["initial"]["mass_kg"]
+    need(abs(total / (mats["steel"]["initial"]["mass_kg"] + mats["arne"]["initial"]["mass_kg"]) - 1) < 1e-9,
+         "the total is the sum of the materials")
 else:
     sys.exit("unknown check " + what)
 sys.exit(1 if fails else 0)

@@ -13,5 +13,6 @@ for mu in 0 0.3; do
   printf '\n[interfaces]\nfriction = %s\n' "$mu" >> "$out/mu$mu/scene.toml"
   "$bin/crater-pre" "$out/mu$mu/scene.toml" -o "$out/mu$mu/run" -q
   "$bin/crater-solve" "$out/mu$mu/run/0000.h5" -q
+  "$bin/crater-post" "$out/mu$mu/run" -o "$out/mu$mu/post" -q --no-vtk --no-plot
 done
-"$py" "$here/check.py" friction "$out/mu0/run" "$out/mu0.3/run"
+"$py" "$here/check.py" friction "$out/mu0/post" "$out/mu0.3/post"

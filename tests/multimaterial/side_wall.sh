@@ -9,4 +9,5 @@ sed -e 's/^end_time = .*/end_time = "5 us"/' -e 's/^every = .*/every = "2.5 us"/
   "$scenes/../energy-probe/contact.toml" > "$out/scene.toml"
 "$bin/crater-pre" "$out/scene.toml" -o "$out/run" -q
 "$bin/crater-solve" "$out/run/0000.h5" -q
-"$py" "$here/check.py" side_wall "$out/run"
+"$bin/crater-post" "$out/run" -o "$out/post" -q --no-vtk --no-plot
+"$py" "$here/check.py" side_wall "$out"

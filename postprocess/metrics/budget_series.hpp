@@ -1,0 +1,35 @@
+#pragma once
+// The per-step budget rows of a multimaterial run, read back from its checkpoints and
+// labelled with the model's own material list (the order of the logged columns).
+#include <string>
+#include <vector>
+
+#include "core/run_state.hpp"
+
+namespace crater {
+
+struct BudgetSeries {
+  // Quantities logged per material and for the total, in this order.
+  enum Quantity { mass = 0, momentum_x = 1, momentum_y = 2, energy = 3, kinetic = 4 };
+  static constexpr int kQuantities = 5;
+
+  std::vector<std::string> materials;     // the model's order; the total follows them
+  std::vector<std::vector<double>> rows;  // time, cycle, then per material and the total
+  bool axisymmetric = false;              // logged integrals are per radian in r-z
+
+  // Column of quantity q of material m (m == materials.size(): the total).
+  std::size_t column(std::size_t m, Quantity q) const { return 2 + m * kQuantities + std::size_t(q); }
+  double at(std::size_t row, std::size_t m, Quantity q) const { return rows[row][column(m, q)]; }
+  std::size_t total() const { return materials.size(); }
+};
+
+// The budget rows one checkpoint holds (those logged since the previous checkpoint) and the
+// material names of its model. The only reader of the solver's log storage: adapt it here
+// when that storage changes.
+void budget_log_of(const RunState& s, std::vector<std::string>& materials, std::vector<std::vector<double>>& rows);
+
+// Every step's row of a run, t = 0 first, over its checkpoints; a restarted run that logged
+// a cycle twice keeps the last row of that cycle.
+BudgetSeries read_budget_series(const std::vector<std::string>& checkpoints);
+
+}  // namespace crater

@@ -1,0 +1,67 @@
+#include "postprocess/metrics/case_metrics.hpp"
+
+#include <algorithm>
+
+#include "core/errors.hpp"
+#include "postprocess/metrics/materials_budget.hpp"
+#include "postprocess/metrics/taylor.hpp"
+
+namespace crater {
+
+namespace {
+
+// Adds <figure>_error_pct for every reference number that names a figure of the level.
+void compare_with_reference(MetricList& m, const CaseReference& r) {
+  for (const auto& [key, value] : r.experiment)
+    if (m.has(key) && value != 0.0) m.add(key + "_error_pct", 100 * (m.get(key) - value) / value);
+}
+
+}  // namespace
+
+const std::vector<std::string>& metrics_families() {
+  static const std::vector<std::string> f = {"taylor"};
+  return f;
+}
+
+CaseMetrics::CaseMetrics(MetricsRequest request, std::string out) : request_(std::move(request)), out_(std::move(out)) {
+  const auto& f = metrics_families();
+  if (!request_.family.empty() && std::find(f.begin(), f.end(), request_.family) == f.end()) {
+    std::string known;
+    for (const auto& n : f) known += (known.empty() ? "" : ", ") + n;
+    throw InputError("--metrics " + request_.family + ": unknown metrics family (known: " + known + ")");
+  }
+  if (!request_.reference.empty()) reference_ = read_case_reference(request_.reference);
+}
+
+void CaseMetrics::add_level(Json& metrics, const RunFolder& run, const RunState& final) {
+  BudgetSeries b = read_budget_series(run.checkpoints);
+  metrics["materials"] = materials_budget_json(b);
+  metrics["materials_total"] = materials_total_json(b);
+  metrics["materials_geometry"] = materials_budget_geometry(b);
+  const Grid& g = final.grid();
+  LevelFigures lf;
+  lf.cells = {g.cells[0], g.cells[1]};
+  lf.h = g.h(0);
+  if (request_.family == "taylor") {
+    lf.figures = taylor_metrics(final, b);
+    write_taylor_outline_csv(out_ + "/outline_" + std::to_string(g.cells[0]) + "x" + std::to_string(g.cells[1]) + ".csv",
+                             final);
+    initial_ = taylor_initial(final.scene);
+  }
+  compare_with_reference(lf.figures, reference_);
+  lf.figures.into(metrics);
+  levels_.push_back(std::move(lf));
+  finest_ = std::move(b);
+}
+
+void CaseMetrics::finish(Json& summary) const {
+  if (request_.family == "taylor") {
+    summary["initial"] = initial_;
+    summary["convergence"] = convergence_json(
+        levels_, {"final_length_mm", "footprint_diameter_mm", "mass_change_end_pct", "energy_change_end_pct"});
+  }
+  for (const auto& [key, value] : reference_.top_level) summary[key] = value;
+  if (!finest_.rows.empty()) write_budget_csv(out_ + "/budget.csv", finest_);
+}
+
+}  // namespace crater

@@ -1,0 +1,85 @@
+#include "postprocess/metrics/materials_budget.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+#include "core/errors.hpp"
+
+namespace crater {
+
+namespace {
+
+struct Figure {
+  const char* key;
+  BudgetSeries::Quantity q;
+};
+// The summary's figures; the radial momentum is left out (its vector sum over a body of
+// revolution vanishes).
+constexpr Figure kFigures[] = {{"mass_kg", BudgetSeries::mass},
+                               {"momentum_z_kg_m_s", BudgetSeries::momentum_y},
+                               {"energy_j", BudgetSeries::energy},
+                               {"kinetic_j", BudgetSeries::kinetic}};
+
+Json figures_json(const BudgetSeries& b, std::size_t m) {
+  const double f = whole_body_factor(b);
+  Json j = Json::object(), initial = Json::object(), change = Json::object();
+  const std::size_t last = b.rows.size() - 1;
+  for (const auto& fig : kFigures) {
+    const double v0 = f * b.at(0, m, fig.q), v1 = f * b.at(last, m, fig.q);
+    j[fig.key] = v1;
+    initial[fig.key] = v0;
+    // Relative to the initial magnitude; null where it starts at zero (a body at rest).
+    change[fig.key] = v0 != 0.0 ? Json((v1 - v0) / std::fabs(v0)) : Json();
+  }
+  j["initial"] = initial;
+  j["change_rel"] = change;
+  return j;
+}
+
+void need_rows(const BudgetSeries& b) {
+  if (b.rows.empty()) throw InputError("the run's checkpoints hold no budget rows");
+}
+
+}  // namespace
+
+double whole_body_factor(const BudgetSeries& b) { return b.axisymmetric ? 2.0 * M_PI : 1.0; }
+
+std::string materials_budget_geometry(const BudgetSeries& b) {
+  return b.axisymmetric ? "axisymmetric: whole bodies, integrals over 2 pi r dr dz"
+                        : "planar: per metre of depth, integrals over dx dy";
+}
+
+Json materials_budget_json(const BudgetSeries& b) {
+  need_rows(b);
+  Json j = Json::object();
+  for (std::size_t m = 0; m < b.materials.size(); ++m) j[b.materials[m]] = figures_json(b, m);
+  return j;
+}
+
+Json materials_total_json(const BudgetSeries& b) {
+  need_rows(b);
+  return figures_json(b, b.total());
+}
+
+void write_budget_csv(const std::string& path, const BudgetSeries& b) {
+  const double f = whole_body_factor(b);
+  const char* radial = b.axisymmetric ? "momentum_r_kg_m_s" : "momentum_x_kg_m_s";
+  const char* names[BudgetSeries::kQuantities] = {"mass_kg", radial, "momentum_z_kg_m_s", "energy_j", "kinetic_j"};
+  std::string text = "time_s,cycle";
+  for (std::size_t m = 0; m <= b.materials.size(); ++m)
+    for (const char* n : names) text += "," + (m < b.materials.size() ? b.materials[m] : std::string("total")) + "_" + n;
+  text += "\n";
+  char buf[40];
+  for (const auto& r : b.rows) {
+    std::snprintf(buf, sizeof buf, "%.15g,%.0f", r[0], r[1]);
+    text += buf;
+    for (std::size_t c = 2; c < r.size(); ++c) {
+      std::snprintf(buf, sizeof buf, ",%.15g", f * r[c]);
+      text += buf;
+    }
+    text += "\n";
+  }
+  write_text_atomic(path, text);
+}
+
+}  // namespace crater

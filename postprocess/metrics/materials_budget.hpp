@@ -1,0 +1,29 @@
+#pragma once
+// The materials' budgets of a multimaterial run as whole-body figures: mass, axial
+// momentum, total and kinetic energy of every material (and their total) at the end of a
+// run, at its start and their relative changes (summary.json), and their history
+// (budget.csv). In r-z the solver logs integrals per radian (r dr dz); these are times 2 pi.
+#include <string>
+
+#include "core/json.hpp"
+#include "postprocess/metrics/budget_series.hpp"
+
+namespace crater {
+
+// The factor from a logged integral to the whole body: 2 pi in r-z, 1 in planar runs
+// (figures per metre of depth).
+double whole_body_factor(const BudgetSeries& b);
+
+// metrics.materials: per material {mass_kg, momentum_z_kg_m_s, energy_j, kinetic_j,
+// initial {...}, change_rel {...}}.
+Json materials_budget_json(const BudgetSeries& b);
+// The same for the sum over the materials.
+Json materials_total_json(const BudgetSeries& b);
+// What the figures integrate over (the geometry and the factor).
+std::string materials_budget_geometry(const BudgetSeries& b);
+
+// budget.csv: time_s, cycle, then per material and the total the five quantities as
+// whole-body figures.
+void write_budget_csv(const std::string& path, const BudgetSeries& b);
+
+}  // namespace crater
