@@ -2,7 +2,10 @@
 # r-z (pipelines/multimaterial/impact-1d.toml), at three resolutions, stage by stage:
 # interface stress and velocity plateaus against the exact two-wave impedance match
 # (crater-impact-exact), the separation after the release returns, the mass and energy
-# budgets. Writes runs/impact-1d/{summary.json,profile.csv,budget.csv,*.png,paraview/}.
+# budgets, measured by crater-post --metrics impact-1d (the exact solution from the scene;
+# crater-impact-exact prints the same as exact.json) and drawn by
+# pipelines/multimaterial/impact_1d.py. Writes runs/impact-1d/{summary.json,profile.csv,
+# budget.csv,*.png,paraview/}.
 IMPACT1D_SCENE := pipelines/multimaterial/impact-1d.toml
 IMPACT1D_DIR := $(RUNS)/impact-1d
 IMPACT1D_LEVELS := 240 480 960
@@ -28,6 +31,6 @@ $(IMPACT1D_DIR)/exact.json: $(IMPACT1D_SCENE)
 	@$(BIN)/crater-impact-exact $< > $@
 
 $(IMPACT1D_DIR)/summary.json: $(foreach n,$(IMPACT1D_LEVELS),$(IMPACT1D_DIR)/n$(n)/done) $(IMPACT1D_DIR)/exact.json
-	@$(BIN)/crater-post $(IMPACT1D_DIR)/n$(lastword $(IMPACT1D_LEVELS)) -o $(IMPACT1D_DIR)/post --case impact-1d -q --no-plot
-	@$(PY) pipelines/multimaterial/impact_1d.py --exact $(IMPACT1D_DIR)/exact.json --out $(IMPACT1D_DIR) \
-	  $(foreach n,$(IMPACT1D_LEVELS),$(IMPACT1D_DIR)/n$(n))
+	@$(BIN)/crater-post $(foreach n,$(IMPACT1D_LEVELS),$(IMPACT1D_DIR)/n$(n)) -o $(IMPACT1D_DIR) --case impact-1d \
+	  --metrics impact-1d -q --no-plot
+	@$(PY) pipelines/multimaterial/impact_1d.py $(IMPACT1D_DIR)

@@ -14,15 +14,12 @@ usage: sweep.py --bin BIN --out DIR [--levels 20 40 80]
 """
 import argparse
 import concurrent.futures as cf
+import csv
 import json
 import math
 import os
 import re
 import subprocess
-import sys
-
-sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "multimaterial"))
-import mmio  # noqa: E402
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 WIDTH_MM, HEIGHT_MM, NOMINAL_RADIUS_MM = 10.0, 26.0, 3.81
@@ -50,18 +47,24 @@ def run_one(bin_dir, out, geometry, n, f):
                     "--force", "-q"], check=True, env=env)
     subprocess.run([os.path.join(bin_dir, "crater-solve"), os.path.join(run, "0000.h5"), "-q"],
                    check=True, env=env)
-    b = mmio.budget_series(run)
-    ix = {c: i for i, c in enumerate(mmio.budget_columns(mmio.materials(mmio.checkpoints(run)[0])))}
-    e, m = b[:, ix["total_energy"]], b[:, ix["total_mass"]]
-    steps, wall = mmio.solve_log(run)
+    # crater-post measures: the budget history (budget.csv) and the cost (summary.json).
+    post = os.path.join(d, "post")
+    subprocess.run([os.path.join(bin_dir, "crater-post"), run, "-o", post, "-q", "--no-vtk", "--no-plot"],
+                   check=True, env=env)
+    with open(os.path.join(post, "budget.csv")) as fb:
+        rows = list(csv.reader(fb))
+    b = {name: [float(r[k]) for r in rows[1:]] for k, name in enumerate(rows[0])}
+    e, m = b["total_energy_j"], b["total_mass_kg"]
+    lv = json.load(open(os.path.join(post, "summary.json")))["levels"][0]
+    steps, wall = lv["steps"], lv["wall_s"]
     out = {"geometry": geometry, "cells": [n, n * 26 // 10], "offset": f, "radius_mm": radius,
            "energy_change_pct": float(100 * (e[-1] / e[0] - 1)),
-           "energy_change_max_pct": float(100 * max(abs(e / e[0] - 1))),
+           "energy_change_max_pct": float(100 * max(abs(x / e[0] - 1) for x in e)),
            "mass_change_pct": float(100 * (m[-1] / m[0] - 1)), "steps": steps, "wall_s": wall}
-    if "tubecu_momentum_y" in ix:
+    if "tubecu_momentum_z_kg_m_s" in b:
         # Frictionless slip: the tube's axial momentum, as a share of the rod's at impact.
         out["tube_axial_momentum_max_pct"] = float(
-            100 * max(abs(b[:, ix["tubecu_momentum_y"]])) / abs(b[0, ix["cu_momentum_y"]]))
+            100 * max(abs(x) for x in b["tubecu_momentum_z_kg_m_s"]) / abs(b["cu_momentum_z_kg_m_s"][0]))
     return out
 
 

@@ -1,4 +1,5 @@
-"""Reading multimaterial checkpoints (h5py): fields, fronts, the per-step budget log."""
+"""Reading multimaterial checkpoints (h5py) for the free-face Wilkins script, the last one
+still measuring in Python: fields, fronts, headers. The budgets are crater-post's."""
 import glob
 import json
 import os
@@ -9,45 +10,6 @@ import numpy as np
 
 def checkpoints(run_dir):
     return sorted(glob.glob(os.path.join(run_dir, "[0-9][0-9][0-9][0-9].h5")))
-
-
-def grid_of(f):
-    g = f["grid"].attrs
-    return {k: g[k] for k in g.keys()}
-
-
-def budget_rows(path):
-    """The budget rows a checkpoint holds: those since the previous checkpoint."""
-    with h5py.File(path, "r") as f:
-        arrs = [np.asarray(f["fields/multimaterial/budget_log_%d" % k]).ravel() for k in range(4)]
-    data = np.concatenate(arrs)
-    rows, cols = int(data[0]), int(data[1])
-    if rows == 0:
-        return np.zeros((0, 0))
-    return data[2:2 + rows * cols].reshape(rows, cols)
-
-
-def budget_series(run_dir):
-    """Every step's budget row of a run (concatenated over its checkpoints, t = 0 first)."""
-    parts = [budget_rows(p) for p in checkpoints(run_dir)]
-    parts = [p for p in parts if p.size]
-    out = np.concatenate(parts)
-    # A restarted run may repeat rows: keep the last of each cycle, in cycle order.
-    _, idx = np.unique(out[:, 1][::-1], return_index=True)
-    keep = len(out) - 1 - idx
-    return out[np.sort(keep)]
-
-
-def materials(path):
-    with h5py.File(path, "r") as f:
-        return sorted(f["fields/materials"].keys())
-
-
-def budget_columns(mats):
-    cols = ["time", "cycle"]
-    for m in list(mats) + ["total"]:
-        cols += ["%s_%s" % (m, q) for q in ("mass", "momentum_x", "momentum_y", "energy", "kinetic")]
-    return cols
 
 
 def fronts(path):

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "core/errors.hpp"
+#include "postprocess/metrics/impact_1d.hpp"
 #include "postprocess/metrics/materials_budget.hpp"
 #include "postprocess/metrics/taylor.hpp"
 
@@ -19,7 +20,7 @@ void compare_with_reference(MetricList& m, const CaseReference& r) {
 }  // namespace
 
 const std::vector<std::string>& metrics_families() {
-  static const std::vector<std::string> f = {"taylor"};
+  static const std::vector<std::string> f = {"taylor", "impact-1d"};
   return f;
 }
 
@@ -47,6 +48,9 @@ void CaseMetrics::add_level(Json& metrics, const RunFolder& run, const RunState&
     write_taylor_outline_csv(out_ + "/outline_" + std::to_string(g.cells[0]) + "x" + std::to_string(g.cells[1]) + ".csv",
                              final);
     initial_ = taylor_initial(final.scene);
+  } else if (request_.family == "impact-1d") {
+    lf.figures = impact_1d_metrics(run, b, out_ + "/profile.csv");  // the finest level's stays
+    case_reference_ = impact_1d_reference(final.scene);
   }
   compare_with_reference(lf.figures, reference_);
   lf.figures.into(metrics);
@@ -60,6 +64,7 @@ void CaseMetrics::finish(Json& summary) const {
     summary["convergence"] = convergence_json(
         levels_, {"final_length_mm", "footprint_diameter_mm", "mass_change_end_pct", "energy_change_end_pct"});
   }
+  if (request_.family == "impact-1d") summary["reference"] = case_reference_;
   for (const auto& [key, value] : reference_.top_level) summary[key] = value;
   if (!finest_.rows.empty()) write_budget_csv(out_ + "/budget.csv", finest_);
 }

@@ -5,6 +5,9 @@
 //   taylor   the Taylor cylinder (postprocess/metrics/taylor.hpp): per level the final
 //            length, footprint, budgets and outline_<nx>x<ny>.csv; the convergence table
 //            and the specimen as built (summary "initial").
+//   impact-1d  a flyer on a target in a strip (postprocess/metrics/impact_1d.hpp): the
+//            interface plateaus against the scene's exact impedance match, the separation,
+//            the mass budgets; profile.csv of the finest level at the plateau time.
 // A --reference FILE.toml adds the comparison with measured figures (reference_file.hpp).
 // Level by level, coarse to fine; finish() writes what spans the levels and the finest
 // level's budget.csv.
@@ -45,6 +48,7 @@ class CaseMetrics {
   std::vector<LevelFigures> levels_;
   BudgetSeries finest_;
   Json initial_;
+  Json case_reference_;  // what the family itself compares with
 };
 
 }  // namespace crater
