@@ -5,7 +5,8 @@
 #     crater-pre -> crater-solve -> crater-post), 5 mm flyer, 10 mm target, at three
 #     resolutions along z: wave speeds, plateaus and HEL against the exact two-wave
 #     solution, the arrival of the release from the flyer's free face, the target's rear
-#     free-surface velocity (pull-back); pipelines/solids/wilkins_free.py.
+#     free-surface velocity (pull-back), measured by crater-post --metrics wilkins-free;
+#     pipelines/solids/wilkins_free.py adds the symmetric-piston levels and draws.
 # Writes runs/wilkins/{summary.json,profile.csv,free_surface.csv,*.png,paraview/}.
 WILKINS_SCENE := pipelines/solids/wilkins-free.toml
 WILKINS_DIR := $(RUNS)/wilkins
@@ -38,6 +39,6 @@ $(WILKINS_DIR)/exact.json: $(WILKINS_SCENE)
 	@$(BIN)/crater-impact-exact $< > $@
 
 $(WILKINS_DIR)/summary.json: $(foreach n,$(WILKINS_LEVELS),$(WILKINS_DIR)/n$(n)/done) $(WILKINS_DIR)/exact.json $(WILKINS_DIR)/piston/summary.json
-	@$(BIN)/crater-post $(WILKINS_DIR)/n$(lastword $(WILKINS_LEVELS)) -o $(WILKINS_DIR)/post --case wilkins-free -q --no-plot
-	@$(PY) $(SOLIDS_PY)/wilkins_free.py --exact $(WILKINS_DIR)/exact.json --piston $(WILKINS_DIR)/piston/summary.json \
-	  --out $(WILKINS_DIR) $(foreach n,$(WILKINS_LEVELS),$(WILKINS_DIR)/n$(n))
+	@$(BIN)/crater-post $(foreach n,$(WILKINS_LEVELS),$(WILKINS_DIR)/n$(n)) -o $(WILKINS_DIR) --case wilkins \
+	  --metrics wilkins-free --reference $(SOLIDS_PY)/wilkins-free-notes.toml -q --no-plot
+	@$(PY) $(SOLIDS_PY)/wilkins_free.py --piston $(WILKINS_DIR)/piston/summary.json $(WILKINS_DIR)

@@ -8,6 +8,9 @@
 //   impact-1d  a flyer on a target in a strip (postprocess/metrics/impact_1d.hpp): the
 //            interface plateaus against the scene's exact impedance match, the separation,
 //            the mass budgets; profile.csv of the finest level at the plateau time.
+//   wilkins-free  the free-face Wilkins flyer plate (postprocess/metrics/wilkins_free.hpp):
+//            wave speeds, plateaus, HEL, release arrival, the rear free-surface velocity
+//            history; free_surface*.csv, profile.csv, xt.csv.
 // A --reference FILE.toml adds the comparison with measured figures (reference_file.hpp).
 // Level by level, coarse to fine; finish() writes what spans the levels and the finest
 // level's budget.csv.

@@ -43,13 +43,16 @@ void write_profile(const std::string& path, const AxialColumn& t, const AxialCol
 
 }  // namespace
 
-Json impact_1d_reference(const Scene& scene) {
-  const auto r = exact_match(scene);
-  Json exact = r.json();
+Json impact_match_json(const Scene& scene) {
+  Json exact = exact_match(scene).json();
   const BodySpec &f = body_named(scene, "flyer"), &t = body_named(scene, "target");
   exact["flyer_speed"] = std::hypot(f.velocity[0] - t.velocity[0], f.velocity[1] - t.velocity[1]);
+  return exact;
+}
+
+Json impact_1d_reference(const Scene& scene) {
   Json j = Json::object();
-  j["exact"] = exact;
+  j["exact"] = impact_match_json(scene);
   j["source"] =
       "crater-post from the scene (as crater-impact-exact): impedance match of the two-wave (elastic precursor + "
       "plastic shock) Hugoniots of both perfectly plastic Mie-Gruneisen solids (solve/multimaterial/impact_exact.cpp, "

@@ -23,5 +23,8 @@ namespace crater {
 MetricList impact_1d_metrics(const RunFolder& run, const BudgetSeries& b, const std::string& profile_csv);
 // summary "reference": the exact impedance match and where it comes from.
 Json impact_1d_reference(const Scene& scene);
+// The exact impedance match of the scene's bodies "flyer" and "target" (the JSON of
+// crater-impact-exact).
+Json impact_match_json(const Scene& scene);
 
 }  // namespace crater
