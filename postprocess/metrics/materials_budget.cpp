@@ -71,10 +71,10 @@ void write_budget_csv(const std::string& path, const BudgetSeries& b) {
   text += "\n";
   char buf[40];
   for (const auto& r : b.rows) {
-    std::snprintf(buf, sizeof buf, "%.15g,%.0f", r[0], r[1]);
+    std::snprintf(buf, sizeof buf, "%.17g,%.0f", r[0], r[1]);
     text += buf;
     for (std::size_t c = 2; c < r.size(); ++c) {
-      std::snprintf(buf, sizeof buf, ",%.15g", f * r[c]);
+      std::snprintf(buf, sizeof buf, ",%.17g", f * r[c]);
       text += buf;
     }
     text += "\n";

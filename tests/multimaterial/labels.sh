@@ -9,3 +9,9 @@ rm -rf "$out" && mkdir -p "$out"
 "$bin/crater-solve" "$out/run/0000.h5" -q
 "$bin/crater-post" "$out/run" -o "$out/post" -q --no-vtk --no-plot
 "$py" "$here/check.py" labels "$out/post"
+# An unknown metrics family is bad input: exit 2, one line naming it.
+set +e
+msg=$("$bin/crater-post" "$out/run" -o "$out/bad" --metrics no-such-case -q 2>&1); rc=$?
+set -e
+[[ $rc == 2 && $(wc -l <<< "$msg") == 1 && $msg == *no-such-case* ]] || { echo "FAIL --metrics no-such-case: rc $rc: $msg"; exit 1; }
+echo "ok   --metrics no-such-case: $msg"
