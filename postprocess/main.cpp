@@ -134,6 +134,8 @@ int post(const Options& o0) {
   const bool multimaterial = finals[order.back()].second.scene.solver.mode == "multimaterial";
   if (!multimaterial && !o.metrics.family.empty())
     throw InputError("--metrics " + o.metrics.family + ": needs a multimaterial run");
+  if (!multimaterial && !o.metrics.reference.empty())
+    throw InputError("--reference " + o.metrics.reference + ": needs a multimaterial run");
   CaseMetrics case_metrics(o.metrics, o.out);
 
   Json summary = Json::object();

@@ -7,6 +7,7 @@
 #include "postprocess/metrics/materials_budget.hpp"
 #include "postprocess/metrics/taylor.hpp"
 #include "postprocess/metrics/wilkins_free.hpp"
+#include "postprocess/metrics/wilkins_reference.hpp"
 
 namespace crater {
 

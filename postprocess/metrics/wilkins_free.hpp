@@ -19,15 +19,11 @@
 #include <string>
 
 #include "core/json.hpp"
-#include "core/scene.hpp"
 #include "postprocess/metrics/metric_list.hpp"
 #include "postprocess/run_folder.hpp"
 
 namespace crater {
 
 MetricList wilkins_free_metrics(const RunFolder& run, const std::string& out_dir);
-// summary "reference": the exact two-wave states, the impedance match, the release head
-// and the acoustic free-surface figures.
-Json wilkins_free_reference(const Scene& scene);
 
 }  // namespace crater
