@@ -62,7 +62,7 @@ def main():
     except Exception as e:  # plots are a convenience
         print("taylor.py: plot failed:", e, file=sys.stderr)
     for lv in levels:
-        m = lv["metrics"]
+        m = {k: float("nan") if v is None else v for k, v in lv["metrics"].items()}  # null: no footprint
         print("taylor %s %d x %d: L = %.3f mm, footprint D = %.3f mm, KE end %.2f %%, mass change %.3f %%, energy change %.2f %%, wall %.1f s"
               % (case, lv["cells"][0], lv["cells"][1], m["final_length_mm"], m["footprint_diameter_mm"], m["kinetic_end_pct"],
                  m["mass_change_end_pct"], m["energy_change_end_pct"], lv["wall_s"]))

@@ -1,6 +1,7 @@
 #include "postprocess/metrics/case_metrics.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "core/errors.hpp"
 #include "postprocess/metrics/impact_1d.hpp"
@@ -13,10 +14,11 @@ namespace crater {
 
 namespace {
 
-// Adds <figure>_error_pct for every reference number that names a figure of the level.
+// Adds <figure>_error_pct for every reference number that names a figure of the level
+// (nan: not known).
 void compare_with_reference(MetricList& m, const CaseReference& r) {
   for (const auto& [key, value] : r.experiment)
-    if (m.has(key) && value != 0.0) m.add(key + "_error_pct", 100 * (m.get(key) - value) / value);
+    if (m.has(key) && std::isfinite(value) && value != 0.0) m.add(key + "_error_pct", 100 * (m.get(key) - value) / value);
 }
 
 }  // namespace

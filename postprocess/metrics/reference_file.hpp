@@ -2,7 +2,8 @@
 // A case's reference (crater-post --reference FILE.toml): what a run is compared with,
 // e.g. measured figures of an experiment. Every top-level key of the file is copied into
 // summary.json; every number in its [reference.experiment] table that names a level figure
-// adds <figure>_error_pct = 100 (level - reference) / reference to each level.
+// adds <figure>_error_pct = 100 (level - reference) / reference to each level (nan: a
+// figure not known, written as null).
 #include <string>
 #include <utility>
 #include <vector>
