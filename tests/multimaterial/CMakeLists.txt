@@ -1,7 +1,8 @@
 # Multimaterial mode (solve/multimaterial) through the stages, coarse levels of the
 # pipelines (seconds each): impact-1d plateaus and separation against the exact impedance
 # match, a block translating through void, the coarse Taylor cylinder, a body on a side wall,
-# friction against none in a sliding contact, restart bit for bit.
+# friction against none in a sliding contact, restart bit for bit, the materials' budgets
+# labelled with the right bodies (names out of alphabetical order).
 set(MM_SCENES ${PROJECT_SOURCE_DIR}/pipelines/multimaterial)
 set(MM_OUT ${CMAKE_CURRENT_BINARY_DIR})
 # multimaterial.NAME runs SCRIPT.sh BIN SCENES OUT PYTHON HELPERS (HELPERS: the folder of
@@ -24,7 +25,8 @@ mm_test(restart_bit_for_bit restart ${PROJECT_SOURCE_DIR}/tests/pipeline)
 add_test(NAME multimaterial.taylor_paraview
          COMMAND ${SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_vti.py --bin ${CRATER_BIN}
                  --scene ${MM_SCENES}/taylor.toml --materials ${PROJECT_SOURCE_DIR}/data/materials.toml
-                 --run ${MM_OUT}/taylor/run --post ${MM_OUT}/taylor/post --work ${MM_OUT}/taylor_paraview)
+                 --run ${MM_OUT}/taylor/run --post ${MM_OUT}/taylor/taylor --work ${MM_OUT}/taylor_paraview)
 set_tests_properties(multimaterial.taylor_coarse PROPERTIES FIXTURES_SETUP mm_taylor_run)
 set_tests_properties(multimaterial.taylor_paraview PROPERTIES FIXTURES_REQUIRED mm_taylor_run
                      ENVIRONMENT "OMP_WAIT_POLICY=passive;OMP_NUM_THREADS=2")
+mm_test(material_labels labels ${CMAKE_CURRENT_SOURCE_DIR})
