@@ -59,6 +59,28 @@ struct Grid {
   bool contains(double x, double y) const {
     return x >= lower[0] && x <= upper[0] && y >= lower[1] && y <= upper[1];
   }
+
+  // This grid as a block of a domain decomposition: the cells of the whole grid before
+  // this block (its offset) and after it, along each axis. cells, lower and upper are the
+  // block's own. Every run is one block today (both zero: the grid is the whole domain).
+  struct Block {
+    std::array<int, 2> offset{0, 0};
+    std::array<int, 2> after{0, 0};
+  };
+  Block block;
+
+  // Cell counts of the whole grid.
+  std::array<int, 2> global_cells() const {
+    return {block.offset[0] + cells[0] + block.after[0], block.offset[1] + cells[1] + block.after[1]};
+  }
+  bool whole() const {
+    return block.offset[0] == 0 && block.offset[1] == 0 && block.after[0] == 0 && block.after[1] == 0;
+  }
+  // Whether side (0 x-lower, 1 x-upper, 2 y-lower, 3 y-upper) of this block lies on the
+  // domain's boundary (else a neighbour block is behind it).
+  bool on_domain_side(int side) const {
+    return (side % 2 == 0 ? block.offset : block.after)[std::size_t(side / 2)] == 0;
+  }
 };
 
 }  // namespace crater

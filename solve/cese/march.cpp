@@ -51,6 +51,7 @@ struct Scratch {
 // carries no extra information, and the wall face carries no mass or energy. Where r = 0
 // this is the on-axis point, whose CE [0, dx/2] has zero weight on its axis face.
 bool Solver::clipped_side(int side) const {
+  if (!grid_.on_domain_side(side)) return false;  // a neighbour block's side: interior
   const Boundary k = bc_[side].kind;
   if (side == 0 && grid_.lower[0] == 0.0) return true;
   return k == Boundary::mirror || k == Boundary::axis || k == Boundary::slip_wall;
@@ -602,8 +603,8 @@ void Solver::half_step(Level& src, Level& dst, bool to_cells, double dt) {
       }
     if (!to_cells) {
       // Old centres: their ghosts copy the reduced interior (and may wrap periodically).
-      fill_ghosts(src);
-      mirror_reduced(reduced);
+      halo_->exchange(src);
+      halo_->exchange(reduced);
       rows[0] = rows[nrows - 1] = 1;
     }
     (void)n0;

@@ -17,8 +17,10 @@ void Level::resize(int ncomp, std::size_t npoints) {
 }
 
 Solver::Solver(const Grid& grid, std::shared_ptr<const Physics> physics,
-               const Options& options, const Boundaries& boundaries)
-    : grid_(grid), physics_(std::move(physics)), options_(options), bc_(boundaries) {
+               const Options& options, const Boundaries& boundaries,
+               std::unique_ptr<HaloExchange> halo)
+    : grid_(grid), physics_(std::move(physics)), options_(options), bc_(boundaries),
+      halo_(std::move(halo)) {
   if (!physics_) throw InputError("cese: no physics given");
   nc_ = physics_->components();
   if (nc_ < 1 || nc_ > kMaxComponents)
@@ -36,7 +38,8 @@ Solver::Solver(const Grid& grid, std::shared_ptr<const Physics> physics,
   if (bc_[1].kind == Boundary::axis || bc_[2].kind == Boundary::axis ||
       bc_[3].kind == Boundary::axis)
     throw InputError("cese: the symmetry axis can only be the lower x (r) side");
-  if (bc_[0].kind == Boundary::axis && (!grid_.axisymmetric() || grid_.lower[0] != 0.0))
+  if (bc_[0].kind == Boundary::axis && grid_.on_domain_side(0) &&
+      (!grid_.axisymmetric() || grid_.lower[0] != 0.0))
     throw InputError("cese: an axis boundary needs an axisymmetric grid starting at r = 0");
   if (grid_.axisymmetric() && grid_.lower[0] < 0.0)
     throw InputError("cese: axisymmetric grid must have r >= 0");
@@ -54,15 +57,7 @@ Solver::Solver(const Grid& grid, std::shared_ptr<const Physics> physics,
         break;
     }
   }
-  inflow_U_.assign(4, std::vector<double>(nc_, 0.0));
-  for (int s = 0; s < 4; ++s) {
-    if (bc_[s].kind != Boundary::inflow) continue;
-    if (int(bc_[s].inflow_primitive.size()) != int(physics_->primitive_names().size()))
-      throw InputError("cese: inflow side " + std::to_string(s) + " needs " +
-                       std::to_string(physics_->primitive_names().size()) +
-                       " primitive values");
-    physics_->to_conserved(bc_[s].inflow_primitive.data(), inflow_U_[s].data());
-  }
+  if (!halo_) halo_ = std::make_unique<SerialHalo>(grid_, physics_, bc_);
   V_.resize(nc_, grid_.node_count());
   C_.resize(nc_, grid_.cell_count());
 }
@@ -125,7 +120,7 @@ void Solver::advance(double dt) {
                    std::to_string(cycle_));
   half_ = 1;
   half_step(V_, C_, true, dt);
-  fill_ghosts(C_);
+  halo_->exchange(C_);
   half_ = 2;
   half_step(C_, V_, false, dt);
   time_ += dt;

@@ -11,16 +11,12 @@
 #include <vector>
 
 #include "core/grid.hpp"
+#include "solve/cese/halo.hpp"
+#include "solve/cese/level.hpp"
 #include "solve/cese/options.hpp"
 #include "solve/physics/physics.hpp"
 
 namespace crater::cese {
-
-// One family of solution points: U[c][p], Ux[c][p], Uy[c][p], p a padded grid index.
-struct Level {
-  std::vector<std::vector<double>> U, Ux, Uy;
-  void resize(int ncomp, std::size_t npoints);
-};
 
 enum class Location { node, cell };
 
@@ -36,8 +32,10 @@ using InitialState = std::function<void(double x, double y, double* w)>;
 
 class Solver {
  public:
+  // halo: how the ghost centres are filled (halo.hpp); none: SerialHalo, for a grid that
+  // is the whole domain. A decomposed run passes its own exchange for its block.
   Solver(const Grid& grid, std::shared_ptr<const Physics> physics, const Options& options,
-         const Boundaries& boundaries);
+         const Boundaries& boundaries, std::unique_ptr<HaloExchange> halo = nullptr);
 
   // U at every vertex from f; derivatives from differences of U at +-h/2 combined by the
   // scheme's weighting (so a discontinuity starts with zero slope, a smooth field with a
@@ -96,10 +94,8 @@ class Solver {
                   const std::vector<char>* only, const std::vector<char>* reduced,
                   const std::vector<char>* lxf, std::vector<std::vector<int>>& bad,
                   bool reuse_rows = false);
-  void mirror_reduced(std::vector<char>& reduced) const;
   bool clipped_side(int side) const;
   void content_weights(bool node, int i, double& w0, double& w1, bool& clipped) const;
-  void fill_ghosts(Level& cells) const;
   void throw_bad_state(bool cells, int i, int j, const Level& L) const;
 
   Grid grid_;
@@ -114,7 +110,7 @@ class Solver {
   long unconserved_reductions_ = 0;
   bool r_weighted_ = false;
   int half_ = 0;  // half step being taken (1 or 2), for messages
-  std::vector<std::vector<double>> inflow_U_;  // conserved inflow state per side
+  std::unique_ptr<HaloExchange> halo_;  // the only filler of ghost centres
   std::vector<char> active_rows_;  // set_active_rows; empty: every row
 };
 
