@@ -1,28 +1,22 @@
-# crater-solve. The top-level .cpp files of solve/ (but main.cpp) form the solver library;
-# each subfolder with a CMakeLists.txt (cese/, interfaces/, kinematics/, materials/, ...)
-# builds a library of its own that the solver links, so a broken piece in one folder does
-# not stop work on another. Any <name>_main.cpp here or in a subfolder becomes the program
-# crater-<name> (verification drivers and tools).
+# crater-solve. Each subfolder with a CMakeLists.txt (cese/, interfaces/, kinematics/,
+# materials/, ...) builds a library of its own, so that a broken piece in one folder does not
+# stop work on another; a library links the parts its code calls. The top-level .cpp files
+# form two libraries:
+#   crater_models  what a mode's state is, for every stage: the fields it registers in the
+#                  checkpoint and its initial state (hydro_model, scheme_setup; the kinematic
+#                  mode's prescribed velocity is sampled by its stepper, kinematic_step);
+#   crater_solver  the time loop and the steppers (driver, hydro_step): crater-solve only.
+# The verification drivers (crater-verify, ...) are built in verify/ at the top level.
 file(GLOB SUBDIRS LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
-set(SOLVER_PARTS "")
 foreach(dir ${SUBDIRS})
   if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
-    get_filename_component(part ${dir} NAME)
-    list(APPEND SOLVER_PARTS crater_${part})
   endif()
 endforeach()
-file(GLOB SOLVER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-file(GLOB_RECURSE SOLVER_MAINS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_main.cpp)
-list(REMOVE_ITEM SOLVER_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp ${SOLVER_MAINS})
-add_library(crater_solver STATIC ${SOLVER_SOURCES})
-target_link_libraries(crater_solver PUBLIC crater_core Eigen3::Eigen ${SOLVER_PARTS})
+add_library(crater_models STATIC hydro_model.cpp scheme_setup.cpp kinematic_step.cpp)
+target_link_libraries(crater_models PUBLIC crater_core crater_cese crater_materials
+                      crater_multimaterial crater_interfaces crater_kinematics)
+add_library(crater_solver STATIC driver.cpp hydro_step.cpp)
+target_link_libraries(crater_solver PUBLIC crater_models)
 add_executable(crater-solve main.cpp)
 target_link_libraries(crater-solve PRIVATE crater_solver)
-foreach(src ${SOLVER_MAINS})
-  get_filename_component(name ${src} NAME_WE)
-  string(REGEX REPLACE "_main$" "" name ${name})
-  string(REPLACE "_" "-" name ${name})
-  add_executable(crater-${name} ${src})
-  target_link_libraries(crater-${name} PRIVATE crater_solver)
-endforeach()
