@@ -5,6 +5,8 @@
 // dt/4 U_t term.
 #include "solve/cese/boundary.hpp"
 
+#include <stdexcept>
+
 #include "core/errors.hpp"
 
 namespace crater::cese {
@@ -83,6 +85,24 @@ void BoundaryFill::fill(Level& L, int side, int k, int pos) const {
 void BoundaryFill::fill_reduced(std::vector<char>& red, int side, int k, int pos) const {
   const std::size_t pg = at(side, ghost_index(side, k), pos);
   red[pg] = sides_[side].kind == Boundary::inflow ? 0 : red[at(side, source_index(side, k), pos)];
+}
+
+void BoundaryFill::fill_velocity(std::vector<double>& u, std::vector<double>& v, int side, int k,
+                                 int pos) const {
+  const int n = grid_.cells[side / 2];
+  const bool lower = side % 2 == 0;
+  const Boundary kind = sides_[side].kind;
+  const bool mirror = kind == Boundary::mirror || kind == Boundary::axis || kind == Boundary::slip_wall;
+  if (kind == Boundary::periodic)
+    throw std::logic_error("cese: a periodic side has no physical boundary rule");
+  const int gn = lower ? -k : n + k;
+  const int sn = mirror ? (lower ? k : n - k) : (lower ? 0 : n);
+  const std::size_t pg = side < 2 ? grid_.node(gn, pos) : grid_.node(pos, gn);
+  const std::size_t ps = side < 2 ? grid_.node(sn, pos) : grid_.node(pos, sn);
+  std::vector<double>& normal = side < 2 ? u : v;
+  std::vector<double>& tangential = side < 2 ? v : u;
+  normal[pg] = mirror ? -normal[ps] : normal[ps];
+  tangential[pg] = tangential[ps];
 }
 
 }  // namespace crater::cese

@@ -26,6 +26,11 @@ class BoundaryFill {
   // The positivity fallback's reduced flag of the same ghost: the flag of the centre it
   // copies; an inflow ghost is a fixed state, never reduced.
   void fill_reduced(std::vector<char>& reduced, int side, int k, int pos) const;
+  // Ghost vertex of layer k (1..ghost) of a node velocity field (u along x, v along y) at
+  // position pos along the side: at a mirror-type side the image of vertex k in from the
+  // side (the side's vertices lie on the mirror) with the normal component reversed; at
+  // outflow and inflow sides a copy of the side's vertex.
+  void fill_velocity(std::vector<double>& u, std::vector<double>& v, int side, int k, int pos) const;
 
  private:
   // Padded index along the side's normal of ghost layer k, and of the centre it copies.

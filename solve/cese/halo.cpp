@@ -69,4 +69,23 @@ void SerialHalo::exchange(std::vector<char>& red) {
     for (int k = 1; k <= g; ++k) put(2, k, i), put(3, k, i);
 }
 
+// Vertex ghosts: a periodic side's ghost layer k is vertex k in from the opposite side
+// (the vertices on the two periodic sides are the same points).
+void SerialHalo::exchange_velocity(std::vector<double>& u, std::vector<double>& v) {
+  const int n[2] = {grid_.cells[0], grid_.cells[1]};
+  const int g = grid_.ghost;
+  auto put = [&](int side, int k, int pos) {
+    if (sides_[side].kind != Boundary::periodic) return boundary_.fill_velocity(u, v, side, k, pos);
+    const bool x = side < 2, lower = side % 2 == 0;
+    const int m = n[side / 2], gn = lower ? -k : m + k, sn = lower ? m - k : k;
+    const std::size_t pg = x ? grid_.node(gn, pos) : grid_.node(pos, gn);
+    const std::size_t ps = x ? grid_.node(sn, pos) : grid_.node(pos, sn);
+    u[pg] = u[ps], v[pg] = v[ps];
+  };
+  for (int j = 0; j <= n[1]; ++j)
+    for (int k = 1; k <= g; ++k) put(0, k, j), put(1, k, j);
+  for (int i = -g; i <= n[0] + g; ++i)
+    for (int k = 1; k <= g; ++k) put(2, k, i), put(3, k, i);
+}
+
 }  // namespace crater::cese

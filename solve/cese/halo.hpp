@@ -25,6 +25,10 @@ class HaloExchange {
   virtual void exchange(Level& centres) = 0;
   // The positivity fallback's reduced flags of the ghost centres, by the same map.
   virtual void exchange(std::vector<char>& reduced) = 0;
+  // Ghost vertices of a node velocity field (u along x, v along y, padded node layout), such
+  // as the velocity that moves the marker fronts: the x sides over the interior vertex rows,
+  // then the y sides over the padded width.
+  virtual void exchange_velocity(std::vector<double>& u, std::vector<double>& v) = 0;
 };
 
 // One block that is the whole grid: a periodic side copies the opposite side's interior
@@ -35,6 +39,7 @@ class SerialHalo final : public HaloExchange {
   SerialHalo(const Grid& grid, std::shared_ptr<const Physics> physics, const Boundaries& sides);
   void exchange(Level& centres) override;
   void exchange(std::vector<char>& reduced) override;
+  void exchange_velocity(std::vector<double>& u, std::vector<double>& v) override;
 
  private:
   Grid grid_;

@@ -66,6 +66,9 @@ class Solver {
   void set_cycle(long c) { cycle_ = c; }
 
   const Grid& grid() const { return grid_; }
+  // The ghost exchange of this block (also for node fields outside the solver's state, such
+  // as the node velocity that moves the fronts).
+  HaloExchange& halo() const { return *halo_; }
   const Physics& physics() const { return *physics_; }
   const Options& options() const { return options_; }
   const Level& vertices() const { return V_; }

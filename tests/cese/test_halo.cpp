@@ -1,11 +1,13 @@
 // The halo exchange is the solver's only way to fill ghost centres: two blocks, each a
 // solver of its own in a thread of its own, whose halo copies the other block's interior
-// across their common sides, march bit for bit like the one solver of the whole grid.
+// across their common sides, march bit for bit like the one solver of the whole grid. And
+// the serial exchange's vertex ghosts of a node velocity field are its mirror images.
 #include <gtest/gtest.h>
 
 #include <condition_variable>
 #include <cstring>
 #include <mutex>
+#include <stdexcept>
 #include <thread>
 #include <vector>
 
@@ -78,6 +80,11 @@ class NeighbourHalo : public cese::HaloExchange {
     across([&](std::size_t to, std::size_t from) { red[to] = other[from]; },
            [&](int side, int k, int i) { fill_.fill_reduced(red, side, k, i); });
     meeting_.barrier.wait();
+  }
+
+  // The march does not call it (only the multimaterial front motion does).
+  void exchange_velocity(std::vector<double>&, std::vector<double>&) override {
+    throw std::logic_error("NeighbourHalo: no node velocity exchange between the test blocks");
   }
 
  private:
@@ -192,6 +199,54 @@ TEST(Halo, SerialExchangeNeedsTheWholeGrid) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("whole grid as one block"), std::string::npos) << e.what();
   }
+}
+
+// Vertex ghosts of a node velocity field: each ghost vertex holds the value at its image,
+// the normal component reversed once per mirror crossed (corners cross two).
+void check_velocity_ghosts(const cese::Boundaries& sides, Geometry geometry) {
+  Grid g = test::square(6, 1.0, geometry);
+  g.cells = {6, 5};
+  cese::Solver s(g, make_ideal_gas(1.4), cese::Options{}, sides);
+  std::vector<double> u(g.node_count(), 0.0), v(g.node_count(), 0.0);
+  for (int j = 0; j <= g.cells[1]; ++j)
+    for (int i = 0; i <= g.cells[0]; ++i)
+      u[g.node(i, j)] = 1 + i + 10 * j, v[g.node(i, j)] = -(100 + i + 10 * j);
+  s.halo().exchange_velocity(u, v);
+  // Image index along an axis of ghost index a, and whether a mirror was crossed.
+  auto image = [&](int axis, int a, bool& flip) {
+    const int n = g.cells[axis];
+    if (a >= 0 && a <= n) return a;
+    const cese::Boundary kind = sides[std::size_t(2 * axis + (a > n))].kind;
+    if (kind == Boundary::periodic) return a < 0 ? n + a : a - n;
+    if (kind == Boundary::outflow || kind == Boundary::inflow) return a < 0 ? 0 : n;
+    flip = true;
+    return a < 0 ? -a : 2 * n - a;
+  };
+  int checked = 0;
+  for (int j = -g.ghost; j <= g.cells[1] + g.ghost; ++j)
+    for (int i = -g.ghost; i <= g.cells[0] + g.ghost; ++i) {
+      bool fx = false, fy = false;
+      const int si = image(0, i, fx), sj = image(1, j, fy);
+      const std::size_t p = g.node(i, j), q = g.node(si, sj);
+      EXPECT_EQ(u[p], fx ? -u[q] : u[q]) << "u at vertex (" << i << ", " << j << ")";
+      EXPECT_EQ(v[p], fy ? -v[q] : v[q]) << "v at vertex (" << i << ", " << j << ")";
+      ++checked;
+    }
+  EXPECT_EQ(checked, (6 + 1 + 4) * (5 + 1 + 4));
+}
+
+TEST(Halo, VelocityGhostsMirrorAtAxisAndWalls) {
+  auto b = test::all_sides(Boundary::outflow);
+  b[0].kind = Boundary::axis;
+  b[2].kind = Boundary::slip_wall;
+  check_velocity_ghosts(b, Geometry::axisymmetric);
+}
+
+TEST(Halo, VelocityGhostsWrapPeriodicSides) {
+  auto b = test::all_sides(Boundary::periodic);
+  b[2].kind = Boundary::slip_wall;
+  b[3].kind = Boundary::mirror;
+  check_velocity_ghosts(b, Geometry::planar);
 }
 
 }  // namespace
