@@ -140,21 +140,10 @@ void FrontMotion::node_velocity(const Material& m, std::vector<double>& u, std::
     if (mirror[2]) v[g.node(i, 0)] = 0.0;
     if (mirror[3]) v[g.node(i, g.cells[1])] = 0.0;
   }
-  // Ghost nodes: mirror images at axis and walls (normal component odd), copies elsewhere.
-  for (int j = 0; j <= g.cells[1]; ++j)
-    for (int k = 1; k <= g.ghost; ++k) {
-      const bool mlo = mirror[0], mhi = mirror[1];
-      const std::size_t lo = g.node(mlo ? k : 0, j), hi = g.node(mhi ? g.cells[0] - k : g.cells[0], j);
-      u[g.node(-k, j)] = mlo ? -u[lo] : u[lo], v[g.node(-k, j)] = v[lo];
-      u[g.node(g.cells[0] + k, j)] = mhi ? -u[hi] : u[hi], v[g.node(g.cells[0] + k, j)] = v[hi];
-    }
-  for (int i = -g.ghost; i <= g.cells[0] + g.ghost; ++i)
-    for (int k = 1; k <= g.ghost; ++k) {
-      const bool mlo = mirror[2], mhi = mirror[3];
-      const std::size_t lo = g.node(i, mlo ? k : 0), hi = g.node(i, mhi ? g.cells[1] - k : g.cells[1]);
-      u[g.node(i, -k)] = u[lo], v[g.node(i, -k)] = mlo ? -v[lo] : v[lo];
-      u[g.node(i, g.cells[1] + k)] = u[hi], v[g.node(i, g.cells[1] + k)] = mhi ? -v[hi] : v[hi];
-    }
+  // Ghost nodes by the solver's own boundary rules (mirror images at the axis and walls,
+  // the normal component odd; copies at open sides; wraps at periodic ones): the tracker
+  // interpolates across the sides from them.
+  m.solver->halo().exchange_velocity(u, v);
 }
 
 }  // namespace crater::multimaterial
