@@ -268,11 +268,13 @@ std::string data_dir() {
   return std::string(CRATER_SOURCE_DIR) + "/data";
 }
 
-Scene parse_scene_text(const std::string& text, const std::string& path) {
+Scene parse_scene_text(const std::string& text, const std::string& path,
+                       const std::vector<SceneOverride>& overrides) {
   toml::table root = parse_toml(text, path);
+  apply_overrides(root, overrides);
   Scene s;
   s.path = path;
-  s.text = text;
+  s.text = overrides.empty() ? text : overridden_scene_text(root, path, overrides);
   SceneTable top(&root, path, "");
 
   // 1. [scene]: name, geometry, end time.
@@ -406,12 +408,12 @@ Scene parse_scene_text(const std::string& text, const std::string& path) {
   return s;
 }
 
-Scene parse_scene_file(const std::string& path) {
+Scene parse_scene_file(const std::string& path, const std::vector<SceneOverride>& overrides) {
   std::ifstream f(path, std::ios::binary);
   if (!f) throw InputError(path + ": cannot read the scene file");
   std::stringstream ss;
   ss << f.rdbuf();
-  return parse_scene_text(ss.str(), path);
+  return parse_scene_text(ss.str(), path, overrides);
 }
 
 }  // namespace crater

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/grid.hpp"
+#include "core/scene_overrides.hpp"
 
 namespace crater {
 
@@ -128,9 +129,12 @@ struct Scene {
 };
 
 // Parses a scene file; text is the file's content (path is used in messages and to find
-// files the scene names). Throws InputError.
-Scene parse_scene_text(const std::string& text, const std::string& path);
-Scene parse_scene_file(const std::string& path);
+// files the scene names). Overrides (crater-pre --set) apply to the text before any check;
+// with overrides, Scene::text is the overridden scene (core/scene_overrides.hpp).
+// Throws InputError.
+Scene parse_scene_text(const std::string& text, const std::string& path,
+                       const std::vector<SceneOverride>& overrides = {});
+Scene parse_scene_file(const std::string& path, const std::vector<SceneOverride>& overrides = {});
 
 // Where data/materials.toml lives: $CRATER_DATA_DIR, else the source tree's data/.
 std::string data_dir();

@@ -26,11 +26,16 @@ const toml::node* SceneTable::node(const std::string& key) const {
 
 void SceneTable::fail_at(const toml::node* n, const std::string& key,
                          const std::string& reason) const {
+  std::string name = section_.empty() ? key : (key.empty() ? section_ : section_ + "." + key);
+  // A value from a command-line override ("--set KEY" is its source) is named by it.
+  if (n && n->source().path && n->source().path->rfind("--set ", 0) == 0) {
+    const std::string& origin = *n->source().path;
+    throw InputError(origin == "--set " + name ? origin + ": " + reason : origin + ": " + name + ": " + reason);
+  }
   std::string where = file_;
   // A missing key has no line of its own: give its table's line, except for the root.
   const toml::source_region* src = n ? &n->source() : (table_ && !section_.empty() ? &table_->source() : nullptr);
   if (with_lines_ && src && src->begin.line > 0) where += ":" + std::to_string(src->begin.line);
-  std::string name = section_.empty() ? key : (key.empty() ? section_ : section_ + "." + key);
   throw InputError(where + ": " + name + ": " + reason);
 }
 

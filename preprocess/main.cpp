@@ -1,4 +1,4 @@
-// crater-pre SCENE.toml [-o DIR] [--check] [--force] [-q]
+// crater-pre SCENE.toml [--set KEY=VALUE ...] [-o DIR] [--check] [--force] [-q]
 // Builds the scene's bodies with gmsh, meshes their outlines into marker fronts, projects
 // their level sets and writes the initial checkpoint DIR/0000.h5.
 // Exit codes: 0 done, 1 failure, 2 bad input.
@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <regex>
 #include <string>
+#include <vector>
 
 #include "core/program.hpp"
 #include "core/errors.hpp"
@@ -18,7 +19,10 @@ namespace fs = std::filesystem;
 
 static void usage(FILE* out) {
   std::fprintf(out,
-               "usage: crater-pre SCENE.toml [-o DIR] [--check] [--force] [-q]\n"
+               "usage: crater-pre SCENE.toml [--set KEY=VALUE ...] [-o DIR] [--check] [--force] [-q]\n"
+               "  --set KEY=VALUE  override a scene key (repeatable): KEY a dotted path\n"
+               "            (grid.cells, body.NAME.velocity, materials.NAME.use, grid.upper[0]),\n"
+               "            VALUE a TOML value ('[80, 208]', '\"40 us\"', '[0, \"-250 m/s\"]')\n"
                "  -o DIR    output folder (default: runs/<scene name>)\n"
                "  --check   validate the scene (and build its geometry), write nothing\n"
                "  --force   replace checkpoints already in DIR\n"
@@ -27,6 +31,7 @@ static void usage(FILE* out) {
 
 int main(int argc, char** argv) {
   std::string scene_path, out_dir;
+  std::vector<SceneOverride> overrides;
   bool check = false, force = false, quiet = false;
   return run_program("crater-pre", [&]() -> int {
     for (int k = 1; k < argc; ++k) {
@@ -35,6 +40,7 @@ int main(int argc, char** argv) {
       else if (a == "--check") check = true;
       else if (a == "--force") force = true;
       else if (a == "-q") quiet = true;
+      else if (a == "--set") overrides.push_back(next_override(argc, argv, k));
       else if (a == "-o") {
         if (k + 1 >= argc) throw InputError("-o needs a folder");
         out_dir = argv[++k];
@@ -45,7 +51,9 @@ int main(int argc, char** argv) {
     if (scene_path.empty()) throw InputError("no scene given (usage: crater-pre SCENE.toml [options], see --help)");
 
     // 1. Validate the scene.
-    Scene scene = parse_scene_file(scene_path);
+    Scene scene = parse_scene_file(scene_path, overrides);
+    if (!quiet)
+      for (const auto& o : effective_overrides(overrides)) std::printf("crater-pre: --set %s\n", o.text().c_str());
     // 2. Build its geometry, fronts, level sets and fields (validates the geometry too).
     RunState s = build_initial_state(scene);
     std::size_t markers = 0;
