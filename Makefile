@@ -42,4 +42,14 @@ clean:
 # Pipeline stages are files; keep the intermediate ones (scenes, initial checkpoints).
 .SECONDARY:
 
+# SET='--set KEY=VALUE ...': scene overrides (crater-pre --set) that every staged pipeline
+# passes to crater-pre after its own (so they win), e.g. make taylor SET='--set solver.cfl=0.4'.
+# SET is pasted into the shell command: quote a VALUE with spaces or double quotes,
+# SET="--set 'body.cylinder.velocity[1]=\"-250 m/s\"'". Each pipeline's first stage depends
+# on $(RUNS)/<case>/set.txt, rewritten only when SET changes, so a changed SET redoes the run.
+SET ?=
+.PHONY: FORCE
+$(RUNS)/%/set.txt: FORCE
+	@mkdir -p $(@D); printf '%s\n' '$(subst ','\'',$(SET))' | cmp -s - $@ || printf '%s\n' '$(subst ','\'',$(SET))' > $@
+
 include $(wildcard pipelines/*.mk)

@@ -8,4 +8,4 @@ ENERGY_PROBE_DIR := $(RUNS)/energy-probe
 
 .PHONY: energy-probe
 energy-probe: stage-bin
-	@$(PY) pipelines/energy-probe/sweep.py --bin $(BIN) --out $(ENERGY_PROBE_DIR)
+	@$(PY) pipelines/energy-probe/sweep.py --bin $(BIN) --out $(ENERGY_PROBE_DIR) $(SET)

@@ -10,22 +10,19 @@ IMPACT1D_LEVELS := 240 480 960
 .PHONY: impact-1d
 impact-1d: $(IMPACT1D_DIR)/summary.json
 
-# Stage 1: the scene of a level: N cells along z (24 mm), a strip 4 cells wide.
-$(IMPACT1D_DIR)/n%/scene.toml: $(IMPACT1D_SCENE)
-	@mkdir -p $(@D)
-	@r=$$(awk "BEGIN{printf \"%.9g\", 96.0/$*}"); \
-	  sed -e "s/0\.2 mm/$$r mm/g" -e 's/^cells = .*/cells = [4, $*]/' $< > $@
-
-$(IMPACT1D_DIR)/n%/0000.h5: $(IMPACT1D_DIR)/n%/scene.toml
-	@$(BIN)/crater-pre $< -o $(@D) --force -q
+# Stage 1: a level's initial checkpoint: N cells along z (24 mm), a strip 4 cells wide
+# (the radial extent of the grid and of both bodies, 0.2 mm at N = 480); then $(SET).
+$(IMPACT1D_DIR)/n%/0000.h5: $(IMPACT1D_SCENE) $(IMPACT1D_DIR)/set.txt
+	@r="\"$$(awk "BEGIN{printf \"%.9g\", 96.0/$*}") mm\""; \
+	  $(BIN)/crater-pre $< -o $(@D) --force -q --set "grid.cells=[4, $*]" --set "grid.upper[0]=$$r" \
+	    --set "body.target.upper[0]=$$r" --set "body.flyer.upper[0]=$$r" $(SET)
 
 $(IMPACT1D_DIR)/n%/done: $(IMPACT1D_DIR)/n%/0000.h5
 	@last=$$(ls $(@D)/[0-9]*.h5 | sort | tail -n 1); \
 	  $(BIN)/crater-solve $$last -q && touch $@
 
-$(IMPACT1D_DIR)/exact.json: $(IMPACT1D_SCENE)
-	@mkdir -p $(@D)
-	@$(BIN)/crater-impact-exact $< > $@
+$(IMPACT1D_DIR)/exact.json: $(IMPACT1D_SCENE) $(IMPACT1D_DIR)/set.txt
+	@$(BIN)/crater-impact-exact $< $(SET) > $@
 
 $(IMPACT1D_DIR)/summary.json: $(foreach n,$(IMPACT1D_LEVELS),$(IMPACT1D_DIR)/n$(n)/done) $(IMPACT1D_DIR)/exact.json
 	@$(BIN)/crater-post $(IMPACT1D_DIR)/n$(lastword $(IMPACT1D_LEVELS)) -o $(IMPACT1D_DIR)/post --case impact-1d -q --no-plot

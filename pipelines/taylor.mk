@@ -13,17 +13,14 @@ TAYLOR_LEVELS := 40 80 160
 taylor: $(TAYLOR_DIR)/summary.json
 taylor-coarse: $(RUNS)/taylor-coarse/summary.json
 
-# Stage 1: the scene of a case and level (N radial cells over 10 mm, 2.6 N axial over 26 mm).
-$(TAYLOR_DIR)/A/n%/scene.toml: $(TAYLOR_SCENE)
-	@mkdir -p $(@D)
-	@sed -e "s/^cells = .*/cells = [$*, $$(( $* * 26 / 10 ))]/" $< > $@
-$(TAYLOR_DIR)/B/n%/scene.toml: $(TAYLOR_SCENE)
-	@mkdir -p $(@D)
-	@sed -e "s/^cells = .*/cells = [$*, $$(( $* * 26 / 10 ))]/" -e 's/"25.4 mm"/"23.47 mm"/' \
-	  -e 's/"-190 m\/s"/"-210 m\/s"/' -e 's/^temperature = 293.0/temperature = 298.0/' $< > $@
-
-$(TAYLOR_DIR)/%/0000.h5: $(TAYLOR_DIR)/%/scene.toml
-	@$(BIN)/crater-pre $< -o $(@D) --force -q
+# Stage 1: the initial checkpoint of a case and level: the scene with N radial cells over
+# 10 mm, 2.6 N axial over 26 mm; case B also with its length, speed and T0; then $(SET).
+TAYLOR_CASE_B := --set 'body.cylinder.length="23.47 mm"' --set 'body.cylinder.velocity[1]="-210 m/s"' \
+  --set body.cylinder.temperature=298.0
+$(TAYLOR_DIR)/A/n%/0000.h5: $(TAYLOR_SCENE) $(TAYLOR_DIR)/set.txt
+	@$(BIN)/crater-pre $< -o $(@D) --force -q --set "grid.cells=[$*, $$(( $* * 26 / 10 ))]" $(SET)
+$(TAYLOR_DIR)/B/n%/0000.h5: $(TAYLOR_SCENE) $(TAYLOR_DIR)/set.txt
+	@$(BIN)/crater-pre $< -o $(@D) --force -q --set "grid.cells=[$*, $$(( $* * 26 / 10 ))]" $(TAYLOR_CASE_B) $(SET)
 
 $(TAYLOR_DIR)/%/done: $(TAYLOR_DIR)/%/0000.h5
 	@last=$$(ls $(@D)/[0-9]*.h5 | sort | tail -n 1); \
@@ -44,11 +41,8 @@ $(TAYLOR_DIR)/summary.json: $(TAYLOR_DIR)/A/summary.json $(TAYLOR_DIR)/B/summary
 
 # The coarse case A, for make run: ParaView files (runs/taylor-coarse/paraview/taylor-coarse.pvd),
 # the outline and budget plots.
-$(RUNS)/taylor-coarse/n40/scene.toml: $(TAYLOR_SCENE)
-	@mkdir -p $(@D)
-	@sed -e "s/^cells = .*/cells = [40, 104]/" $< > $@
-$(RUNS)/taylor-coarse/n40/0000.h5: $(RUNS)/taylor-coarse/n40/scene.toml
-	@$(BIN)/crater-pre $< -o $(@D) --force -q
+$(RUNS)/taylor-coarse/n40/0000.h5: $(TAYLOR_SCENE) $(RUNS)/taylor-coarse/set.txt
+	@$(BIN)/crater-pre $< -o $(@D) --force -q --set "grid.cells=[40, 104]" $(SET)
 $(RUNS)/taylor-coarse/n40/done: $(RUNS)/taylor-coarse/n40/0000.h5
 	@last=$$(ls $(@D)/[0-9]*.h5 | sort | tail -n 1); \
 	  $(BIN)/crater-solve $$last -q && touch $@

@@ -6,8 +6,8 @@ VORTEX_STAGES_DIR := $(RUNS)/vortex-stages
 vortex-stages: stage-bin
 	@$(MAKE) --no-print-directory $(VORTEX_STAGES_DIR)/summary.json
 
-$(VORTEX_STAGES_DIR)/run/0000.h5: pipelines/vortex-stages/vortex.toml
-	@$(BIN)/crater-pre $< -o $(@D) --force -q
+$(VORTEX_STAGES_DIR)/run/0000.h5: pipelines/vortex-stages/vortex.toml $(VORTEX_STAGES_DIR)/set.txt
+	@$(BIN)/crater-pre $< -o $(@D) --force -q $(SET)
 
 $(VORTEX_STAGES_DIR)/run/done: $(VORTEX_STAGES_DIR)/run/0000.h5
 	@last=$$(ls $(@D)/[0-9]*.h5 | sort | tail -n 1); $(BIN)/crater-solve $$last -q && touch $@

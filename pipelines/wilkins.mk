@@ -20,22 +20,19 @@ wilkins-piston: solids-bin
 $(WILKINS_DIR)/piston/summary.json: | solids-bin
 	@$(PY) $(SOLIDS_PY)/run_case.py --bin $(BIN) --case wilkins --out $(WILKINS_DIR)/piston
 
-# A level's scene: N cells along z (24 mm), a strip 4 cells wide.
-$(WILKINS_DIR)/n%/scene.toml: $(WILKINS_SCENE)
-	@mkdir -p $(@D)
-	@r=$$(awk "BEGIN{printf \"%.9g\", 96.0/$*}"); \
-	  sed -e "s/0\.2 mm/$$r mm/g" -e 's/^cells = .*/cells = [4, $*]/' $< > $@
-
-$(WILKINS_DIR)/n%/0000.h5: $(WILKINS_DIR)/n%/scene.toml
-	@$(BIN)/crater-pre $< -o $(@D) --force -q
+# Stage 1: a level's initial checkpoint: N cells along z (24 mm), a strip 4 cells wide
+# (the radial extent of the grid and of both bodies, 0.2 mm at N = 480); then $(SET).
+$(WILKINS_DIR)/n%/0000.h5: $(WILKINS_SCENE) $(WILKINS_DIR)/set.txt
+	@r="\"$$(awk "BEGIN{printf \"%.9g\", 96.0/$*}") mm\""; \
+	  $(BIN)/crater-pre $< -o $(@D) --force -q --set "grid.cells=[4, $*]" --set "grid.upper[0]=$$r" \
+	    --set "body.target.upper[0]=$$r" --set "body.flyer.upper[0]=$$r" $(SET)
 
 $(WILKINS_DIR)/n%/done: $(WILKINS_DIR)/n%/0000.h5
 	@last=$$(ls $(@D)/[0-9]*.h5 | sort | tail -n 1); \
 	  $(BIN)/crater-solve $$last -q && touch $@
 
-$(WILKINS_DIR)/exact.json: $(WILKINS_SCENE)
-	@mkdir -p $(@D)
-	@$(BIN)/crater-impact-exact $< > $@
+$(WILKINS_DIR)/exact.json: $(WILKINS_SCENE) $(WILKINS_DIR)/set.txt
+	@$(BIN)/crater-impact-exact $< $(SET) > $@
 
 $(WILKINS_DIR)/summary.json: $(foreach n,$(WILKINS_LEVELS),$(WILKINS_DIR)/n$(n)/done) $(WILKINS_DIR)/exact.json $(WILKINS_DIR)/piston/summary.json
 	@$(BIN)/crater-post $(WILKINS_DIR)/n$(lastword $(WILKINS_LEVELS)) -o $(WILKINS_DIR)/post --case wilkins-free -q --no-plot

@@ -10,14 +10,14 @@ straddle it), so each resolution runs the rod with its radius at four offsets,
 (k + f) h for f = 1/8, 3/8, 5/8, 7/8, and reports the mean, the smallest and the largest
 change. Writes runs/energy-probe/summary.json, levels.csv and summary.txt.
 
-usage: sweep.py --bin BIN --out DIR [--levels 20 40 80]
+usage: sweep.py --bin BIN --out DIR [--levels 20 40 80] [--set KEY=VALUE ...]
+(--set: scene overrides given to crater-pre after the sweep's own, see crater-pre --help)
 """
 import argparse
 import concurrent.futures as cf
 import json
 import math
 import os
-import re
 import subprocess
 import sys
 
@@ -30,24 +30,29 @@ OFFSETS = (0.125, 0.375, 0.625, 0.875)
 GEOMETRIES = ("rz", "planar", "contact")  # the scenes rz.toml, planar.toml, contact.toml
 
 
-def scene_text(geometry, n, radius_mm):
-    text = open(os.path.join(HERE, geometry + ".toml")).read()
-    text = re.sub(r"(?m)^cells = .*$", "cells = [%d, %d]" % (n, n * 26 // 10), text)
-    # The rod's radius (r-z) or half width (planar) is the one length written "3.81 mm".
-    return text.replace('"3.81 mm"', '"%.6f mm"' % radius_mm)
+# The keys that hold the rod's radius (r-z) or half width (planar), and the tube's bore.
+RADIUS_KEYS = {"rz": ["body.cylinder.radius"], "planar": ["body.cylinder.upper[0]"],
+               "contact": ["body.cylinder.radius", "body.tube.lower[0]"]}
 
 
-def run_one(bin_dir, out, geometry, n, f):
+def scene_overrides(geometry, n, radius_mm):
+    """crater-pre's arguments that make a run of the sweep from its scene."""
+    out = ["--set", "grid.cells=[%d, %d]" % (n, n * 26 // 10)]
+    for key in RADIUS_KEYS[geometry]:
+        out += ["--set", '%s="%.6f mm"' % (key, radius_mm)]
+    return out
+
+
+def run_one(bin_dir, out, extra_sets, geometry, n, f):
     h = WIDTH_MM / n
     radius = (math.floor(NOMINAL_RADIUS_MM / h) + f) * h
     d = os.path.join(out, "%s-n%d-f%03d" % (geometry, n, round(1000 * f)))
     os.makedirs(d, exist_ok=True)
-    with open(os.path.join(d, "scene.toml"), "w") as s:
-        s.write(scene_text(geometry, n, radius))
     env = dict(os.environ, OMP_NUM_THREADS="1")
     run = os.path.join(d, "run")
-    subprocess.run([os.path.join(bin_dir, "crater-pre"), os.path.join(d, "scene.toml"), "-o", run,
-                    "--force", "-q"], check=True, env=env)
+    sets = scene_overrides(geometry, n, radius) + [w for kv in extra_sets for w in ("--set", kv)]
+    subprocess.run([os.path.join(bin_dir, "crater-pre"), os.path.join(HERE, geometry + ".toml")] + sets +
+                   ["-o", run, "--force", "-q"], check=True, env=env)
     subprocess.run([os.path.join(bin_dir, "crater-solve"), os.path.join(run, "0000.h5"), "-q"],
                    check=True, env=env)
     b = mmio.budget_series(run)
@@ -71,13 +76,15 @@ def main():
     ap.add_argument("--out", required=True)
     ap.add_argument("--levels", type=int, nargs="+", default=[20, 40, 80])
     ap.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
+    ap.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
+                    help="a scene override for crater-pre (repeatable)")
     a = ap.parse_args()
     os.makedirs(a.out, exist_ok=True)
     jobs = [(g, n, f) for g in GEOMETRIES for n in a.levels for f in OFFSETS]
     # Largest first, so that the pool ends together.
     jobs.sort(key=lambda j: -j[1])
     with cf.ThreadPoolExecutor(a.jobs) as pool:
-        runs = list(pool.map(lambda j: run_one(a.bin, a.out, *j), jobs))
+        runs = list(pool.map(lambda j: run_one(a.bin, a.out, a.set, *j), jobs))
     levels = []
     lines = ["energy probe: elastic copper rod, 20 m/s, 30 us; energy change %, offsets f = "
              + ", ".join("%g" % f for f in OFFSETS)]

@@ -7,11 +7,8 @@ set -euo pipefail
 bin=$1 scenes=$2 out=$3 py=$4 here=$5
 rm -rf "$out" && mkdir -p "$out"
 for mu in 0 0.3; do
-  mkdir -p "$out/mu$mu"
-  sed -e 's/^end_time = .*/end_time = "10 us"/' -e 's/^every = .*/every = "5 us"/' -e 's/^cells = .*/cells = [40, 104]/' \
-    "$scenes/../energy-probe/contact.toml" > "$out/mu$mu/scene.toml"
-  printf '\n[interfaces]\nfriction = %s\n' "$mu" >> "$out/mu$mu/scene.toml"
-  "$bin/crater-pre" "$out/mu$mu/scene.toml" -o "$out/mu$mu/run" -q
+  "$bin/crater-pre" "$scenes/../energy-probe/contact.toml" --set 'scene.end_time="10 us"' --set 'output.every="5 us"' \
+    --set "grid.cells=[40, 104]" --set "interfaces.friction=$mu" -o "$out/mu$mu/run" -q
   "$bin/crater-solve" "$out/mu$mu/run/0000.h5" -q
 done
 "$py" "$here/check.py" friction "$out/mu0/run" "$out/mu0.3/run"

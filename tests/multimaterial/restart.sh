@@ -4,9 +4,10 @@
 set -euo pipefail
 bin=$1 scenes=$2 out=$3 py=$4 pipe=$5
 rm -rf "$out" && mkdir -p "$out"
-sed -e 's/0\.2 mm/0.4 mm/g' -e 's/^cells = .*/cells = [4, 240]/' -e 's/^every = .*/every_steps = 20/' \
-  "$scenes/impact-1d.toml" > "$out/scene.toml"
-"$bin/crater-pre" "$out/scene.toml" -o "$out/a" -q
+# [output] replaced as a whole: every_steps instead of every.
+"$bin/crater-pre" "$scenes/impact-1d.toml" --set "grid.cells=[4, 240]" --set 'grid.upper[0]="0.4 mm"' \
+  --set 'body.target.upper[0]="0.4 mm"' --set 'body.flyer.upper[0]="0.4 mm"' \
+  --set "output={ every_steps = 20 }" -o "$out/a" -q
 cp -r "$out/a" "$out/b"
 "$bin/crater-solve" "$out/a/0000.h5" --steps 40 -q
 "$bin/crater-solve" "$out/b/0000.h5" --steps 20 -q

@@ -5,8 +5,7 @@
 set -euo pipefail
 bin=$1 scenes=$2 out=$3 py=$4 here=$5
 rm -rf "$out" && mkdir -p "$out"
-sed -e 's/^end_time = .*/end_time = "5 us"/' -e 's/^every = .*/every = "2.5 us"/' \
-  "$scenes/../energy-probe/contact.toml" > "$out/scene.toml"
-"$bin/crater-pre" "$out/scene.toml" -o "$out/run" -q
+"$bin/crater-pre" "$scenes/../energy-probe/contact.toml" --set 'scene.end_time="5 us"' --set 'output.every="2.5 us"' \
+  -o "$out/run" -q
 "$bin/crater-solve" "$out/run/0000.h5" -q
 "$py" "$here/check.py" side_wall "$out/run"

@@ -4,8 +4,7 @@
 set -euo pipefail
 bin=$1 scenes=$2 out=$3 py=$4 here=$5
 rm -rf "$out" && mkdir -p "$out"
-sed -e 's/^cells = .*/cells = [20, 52]/' "$scenes/taylor.toml" > "$out/scene.toml"
-"$bin/crater-pre" "$out/scene.toml" -o "$out/run" -q
+"$bin/crater-pre" "$scenes/taylor.toml" --set "grid.cells=[20, 52]" -o "$out/run" -q
 "$bin/crater-solve" "$out/run/0000.h5" -q
 "$bin/crater-post" "$out/run" -o "$out/post" --case taylor -q --no-plot
 "$py" "$scenes/taylor.py" --out "$out/taylor" --case A "$out/run"

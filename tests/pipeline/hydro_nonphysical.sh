@@ -5,9 +5,8 @@
 set -uo pipefail
 bin=$1 scene=$2 out=$3
 rm -rf "$out" && mkdir -p "$out"
-sed -e 's/density = 0.125/density = 1.0e-6/; s/pressure = 0.1$/pressure = 1.0e-7/; s/cfl = 0.8/cfl = 1.0/' \
-    -e 's/^alpha = 1/alpha = 0\npositivity_fallback = false/' "$scene" > "$out/scene.toml"
-"$bin/crater-pre" "$out/scene.toml" -o "$out/run" -q || exit 1
+"$bin/crater-pre" "$scene" --set body.right.density=1.0e-6 --set body.right.pressure=1.0e-7 --set solver.cfl=1.0 \
+  --set scheme.alpha=0 --set scheme.positivity_fallback=false -o "$out/run" -q || exit 1
 "$bin/crater-solve" "$out/run/0000.h5" -q 2> "$out/stderr"
 rc=$?
 fail() { echo "FAILED: $*"; cat "$out/stderr"; exit 1; }

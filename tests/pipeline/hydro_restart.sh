@@ -4,8 +4,8 @@
 set -euo pipefail
 bin=$1 scene=$2 out=$3 py=$4 here=$5
 rm -rf "$out" && mkdir -p "$out"
-sed -e 's/^every = .*/every_steps = 20/' "$scene" > "$out/scene.toml"
-"$bin/crater-pre" "$out/scene.toml" -o "$out/a" -q
+# [output] replaced as a whole: every_steps instead of every.
+"$bin/crater-pre" "$scene" --set "output={ every_steps = 20 }" -o "$out/a" -q
 cp -r "$out/a" "$out/b"
 "$bin/crater-solve" "$out/a/0000.h5" --steps 40 -q
 "$bin/crater-solve" "$out/b/0000.h5" --steps 20 -q

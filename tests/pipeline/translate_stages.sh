@@ -4,9 +4,8 @@ set -euo pipefail
 bin=$1 scene=$2 out=$3
 rm -rf "$out"
 mkdir -p "$out/run"
-sed -e 's/^cells = .*/cells = [40, 40]/' "$scene" > "$out/scene.toml"
-"$bin/crater-pre" --check "$out/scene.toml"
-"$bin/crater-pre" "$out/scene.toml" -o "$out/run" -q
+"$bin/crater-pre" --check "$scene" --set "grid.cells=[40, 40]"
+"$bin/crater-pre" "$scene" --set "grid.cells=[40, 40]" -o "$out/run" -q
 # Stop half way, then resume from the checkpoint it left: the pipeline's restart path.
 "$bin/crater-solve" "$out/run/0000.h5" --until 0.45 -q
 last=$(ls "$out"/run/[0-9]*.h5 | sort | tail -n 1)
