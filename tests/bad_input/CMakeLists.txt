@@ -10,6 +10,10 @@ set(BAD_INPUT_RUN ${SYSTEM_PYTHON} ${BAD_INPUT_DIR}/run_case.py --bin ${CRATER_B
 add_test(NAME bad_input.setup_good_checkpoint COMMAND ${BAD_INPUT_RUN} --setup ${BAD_INPUT_DIR}/good.toml
          WORKING_DIRECTORY ${BAD_INPUT_WORK})
 set_tests_properties(bad_input.setup_good_checkpoint PROPERTIES FIXTURES_SETUP bad_input_good TIMEOUT 30)
+# The multimaterial and hydro scenes that the mm_*, hydro_* and set_* cases break.
+add_test(NAME bad_input.setup_good_scenes COMMAND ${BAD_INPUT_RUN} --check-good ${BAD_INPUT_DIR}/good_multimaterial.toml
+         ${BAD_INPUT_DIR}/good_hydro.toml WORKING_DIRECTORY ${BAD_INPUT_WORK})
+set_tests_properties(bad_input.setup_good_scenes PROPERTIES FIXTURES_SETUP bad_input_good TIMEOUT 30)
 
 file(GLOB BAD_INPUT_CASES CONFIGURE_DEPENDS ${BAD_INPUT_DIR}/cases/*.toml ${BAD_INPUT_DIR}/cases/*.ckpt
      ${BAD_INPUT_DIR}/cases/*.args)

@@ -2,6 +2,7 @@
 """Runs one bad-input case of tests/bad_input/cases and checks crater's answer.
 
   run_case.py --bin DIR --work DIR --setup GOOD.toml     build the good checkpoint once
+  run_case.py --bin DIR --work DIR --check-good SCENE...  the other good scenes pass --check
   run_case.py --bin DIR --work DIR CASE                  run one case
 
 A case is a file whose leading '#' lines are headers ("# name: value"):
@@ -10,7 +11,8 @@ A case is a file whose leading '#' lines are headers ("# name: value"):
              given to `crater-solve RUN/0000.h5 --steps 2`
   CASE.args  '# program: crater-pre|crater-solve' and '# args: ...' (shell words;
              {ckpt} = a copy of the good checkpoint, {scene} = the good scene, {out} =
-             an empty output folder)
+             an empty output folder, {mm_scene} and {hydro_scene} = the good
+             multimaterial and hydro scenes, good_multimaterial.toml, good_hydro.toml)
 Headers common to all kinds:
   # expect: REGEX   must match (re.search) the one line on stderr
   # names: TEXT     literal text the line must contain (repeatable); the scene or
@@ -200,11 +202,20 @@ def main():
     ap.add_argument("--bin", required=True)
     ap.add_argument("--work", required=True)
     ap.add_argument("--setup")
+    ap.add_argument("--check-good", nargs="+")
     ap.add_argument("case", nargs="?")
     a = ap.parse_args()
     good_dir = os.path.join(a.work, "good")
     good_ckpt = os.path.join(good_dir, "0000.h5")
     pre, solve = os.path.join(a.bin, "crater-pre"), os.path.join(a.bin, "crater-solve")
+
+    if a.check_good:  # the scenes the other cases break must be valid as they are
+        for scene in a.check_good:
+            rc, out, err = run([pre, "--check", scene])
+            if rc != 0 or err:
+                sys.exit("setup: crater-pre --check %s failed (exit %s): %s" % (scene, rc, err))
+            print(out.strip())
+        return 0
 
     if a.setup:  # the good scene must pass, and its checkpoint must restart
         shutil.rmtree(good_dir, ignore_errors=True)
@@ -264,7 +275,10 @@ def main():
         if "out_is_file" in h.get("setup", []):
             with open(out, "w") as f:
                 f.write("a file, not a folder\n")
-        sub = {"{ckpt}": ckpt, "{scene}": scene, "{out}": out}
+        here = os.path.dirname(os.path.abspath(__file__))
+        sub = {"{ckpt}": ckpt, "{scene}": scene, "{out}": out,
+               "{mm_scene}": os.path.join(here, "good_multimaterial.toml"),
+               "{hydro_scene}": os.path.join(here, "good_hydro.toml")}
         words = shlex.split(h["args"][0]) if h.get("args") else []
         words = [sub.get(w, w) for w in words]
         names = [sub.get(n, n) for n in names]
