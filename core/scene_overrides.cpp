@@ -64,11 +64,13 @@ std::vector<Step> split_key(const SceneOverride& o) {
 }
 
 // The value as the only key of a one-key document; its nodes carry "--set KEY" as source.
+// A bare word that is no TOML value (al1100, hydro) is taken as a string.
 toml::table parse_value(const SceneOverride& o) {
   toml::table doc;
   try {
     doc = toml::parse("value = " + o.value + "\n", "--set " + o.key);
   } catch (const toml::parse_error& e) {
+    if (bare_key(o.value)) return toml::parse("value = \"" + o.value + "\"\n", "--set " + o.key);
     bool unquoted_words = o.value.find('"') == std::string::npos && o.value.find('\'') == std::string::npos &&
                           o.value.find_first_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ") != std::string::npos;
     fail(o, "VALUE '" + o.value + "' is not a TOML value (" + std::string(e.description()) + ")" +

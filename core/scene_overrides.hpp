@@ -5,7 +5,8 @@
 // (body.projectile.velocity; an unnamed body by its default name body0, body1, ...);
 // a last component KEY[i] replaces one element of an existing array (grid.upper[0]).
 // VALUE is a TOML value, parsed as the value of a one-key document ([80, 208],
-// '"40 us"', '[0, "-250 m/s"]', '{ friction = 0.2 }').
+// '"40 us"', '[0, "-250 m/s"]', '{ friction = 0.2 }'); a bare word that is no TOML value
+// is a string (materials.cu.use=al1100).
 // An override replaces a key the file has or adds one it lacks (sections too); what is
 // added is then checked by the scene parser like the file's own keys, and its errors name
 // "--set KEY". grid.cells and grid.cell_size are alternatives: setting one drops the other.

@@ -100,6 +100,10 @@ TEST(SceneOverrides, MaterialUseSwitchesTheLibraryEntry) {
   Scene s = with({"materials.steel.use=\"tracer\""});
   EXPECT_EQ(s.material("steel")->use, "tracer");
   EXPECT_EQ(s.material("steel")->text, s.material("tr")->text);
+  Scene bare = with({"materials.steel.use=tracer"});  // a bare word is a string
+  EXPECT_EQ(bare.material("steel")->text, s.material("steel")->text);
+  EXPECT_EQ(with({"scene.name=run-2_b"}).name, "run-2_b");
+  EXPECT_EQ(error_of({"scene.name=true"}), "--set scene.name: expected a string, got a boolean");  // TOML's
 }
 
 TEST(SceneOverrides, TheLaterOfTheSameKeyWins) {
