@@ -51,6 +51,7 @@ std::vector<Step> split_key(const SceneOverride& o) {
       digits.pop_back();
       for (char c : digits)
         if (!std::isdigit(static_cast<unsigned char>(c))) fail(o, "malformed index (expected KEY[i], i >= 0)");
+      if (digits.size() > 9) fail(o, "index " + digits + " is out of range");
       s.index = std::stoll(digits);
       part = part.substr(0, open);
     }

@@ -164,6 +164,10 @@ TEST(SceneOverrides, BadKeysAndValuesNameTheOverride) {
   EXPECT_NE(error_of({"scene.end_time=40 us"}).find("a string needs double quotes"), std::string::npos);
   EXPECT_EQ(error_of({"scene.end_time=1\nx = 2"}), "--set scene.end_time: VALUE '1\nx = 2' must be a single TOML value");
   EXPECT_EQ(error_of({"grid..cells=1"}).rfind("--set grid..cells: malformed key", 0), 0u);
+  EXPECT_EQ(error_of({"grid.upper[99999999999999999999]=1"}),
+            "--set grid.upper[99999999999999999999]: index 99999999999999999999 is out of range");
+  EXPECT_EQ(error_of({"grid.upper[x]=1"}), "--set grid.upper[x]: malformed index (expected KEY[i], i >= 0)");
+  EXPECT_EQ(error_of({"grid[0].upper=1"}), "--set grid[0].upper: an index [i] is allowed on the last key only");
 }
 
 TEST(SceneOverrides, MalformedArguments) {
