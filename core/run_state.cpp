@@ -12,11 +12,6 @@ void register_fields(RunState& s) {
   s.levelsets.assign(s.scene.bodies.size(), {});
   for (std::size_t b = 0; b < s.scene.bodies.size(); ++b)
     s.registry.add("levelset/" + s.scene.bodies[b].name, Location::cell, s.levelsets[b], g);
-  if (s.scene.solver.mode == "kinematic") {
-    s.velocity = std::make_unique<NodeVelocity>();
-    s.registry.add("kinematics/u", Location::node, s.velocity->u, g);
-    s.registry.add("kinematics/v", Location::node, s.velocity->v, g);
-  }
 }
 
 RunState load_run_state(const std::string& path, const ModelFields& model_fields) {

@@ -21,6 +21,14 @@ struct NodeVelocity {
   std::vector<double> u, v;
 };
 
+// What a scene's mode keeps alive with the state: its solver model, whose arrays the
+// registry points at (solve/modes.hpp attaches it; solve/hydro_model.hpp and
+// solve/multimaterial/multimaterial_model.hpp are the two).
+class ModeModel {
+ public:
+  virtual ~ModeModel() = default;
+};
+
 // The registry points at arrays this state owns; they all live on the heap (inside
 // containers or behind pointers), so moving a RunState keeps the pointers valid. Copying
 // would alias them, so it is not allowed.
@@ -39,15 +47,16 @@ struct RunState {
   FieldRegistry registry;
   // The mode's solver model when it owns registered arrays (hydro: a HydroModel); kept
   // here so that the registry's pointers stay valid as long as the state.
-  std::shared_ptr<void> model;
+  std::shared_ptr<ModeModel> model;
 
   const Grid& grid() const { return scene.grid; }
 };
 
-// Registers the fields of the scene's models beyond core's own (hydro state, ...).
+// Registers the fields of the scene's mode beyond core's own (solve/modes.hpp: attach_mode).
 using ModelFields = std::function<void(RunState&)>;
 
-// Builds the registry for the scene (sizes every field). Call once, after scene is set.
+// Builds the registry of core's own fields (the bodies' level sets). Call once, after the
+// scene is set; the mode's fields follow (ModelFields).
 void register_fields(RunState& s);
 
 // Reads a checkpoint: header, embedded scene (re-validated), every registered field and

@@ -99,6 +99,12 @@ void check_inside_grid(SceneTable& t, const Scene& s, const std::string& key,
   }
 }
 
+const SceneModeSchema& mode_schema(const std::string& name) {
+  for (const auto& m : scene_mode_schemas())
+    if (m.name == name) return m;
+  throw InputError("solver.mode: unknown mode '" + name + "'");  // the parser admits only the table's names
+}
+
 BodySpec parse_body(SceneTable t, const Scene& s, std::size_t index) {
   BodySpec b;
   b.name = t.string_or("name", "body" + std::to_string(index));
@@ -106,7 +112,7 @@ BodySpec parse_body(SceneTable t, const Scene& s, std::size_t index) {
   b.material = t.string("material");
   b.velocity = t.pair_or("velocity", dim::velocity, {0.0, 0.0});
   b.temperature = t.positive_or("temperature", dim::temperature, 293.0);
-  if (s.solver.mode == "hydro") {
+  if (mode_schema(s.solver.mode).body_state) {
     b.density = t.positive_or("density", dim::density, -1.0);
     b.pressure = t.quantity_or("pressure", dim::pressure, -1.0);
     if (t.has("pressure") && b.pressure < 0) t.fail("pressure", "must be >= 0");
@@ -255,6 +261,70 @@ SchemeSpec parse_scheme(SceneTable t) {
   return c;
 }
 
+// The sections each mode adds to the scene (the schema half of solve/modes.hpp's table:
+// its rows are these names).
+// [kinematics]: the prescribed velocity field of a kinematic scene.
+void parse_kinematic_sections(SceneTable& top, Scene& s) {
+  top.require_table("kinematics", "a kinematic scene needs a [kinematics] section");
+  SceneTable t = top.table("kinematics");
+  KinematicsSpec k;
+  k.field = t.choice("field", {"translation", "rotation", "single_vortex", "single_vortex_cosine", "deformation"});
+  if (k.field == "translation") k.velocity = t.pair("velocity", dim::velocity);
+  if (k.field == "rotation") {
+    k.center = t.pair("center", dim::length);
+    k.omega = t.quantity("omega", dim::rate);
+  }
+  if (k.field == "deformation" || k.field == "single_vortex_cosine") k.period = t.positive("period", dim::time);
+  k.reverse_at = t.positive_or("reverse_at", dim::time, -1.0);
+  t.finish();
+  s.kinematics = k;
+}
+
+// [ambient], [inflow] and [scheme]: hydro scenes.
+void parse_hydro_sections(SceneTable& top, Scene& s) {
+  auto flow = [&](const char* key) -> std::optional<FlowState> {
+    if (!top.has(key)) return std::nullopt;
+    SceneTable t = top.table(key);
+    FlowState f;
+    f.material = t.string("material");
+    if (!s.material(f.material)) t.fail("material", "unknown material '" + f.material + "'");
+    f.density = t.positive("density", dim::density);
+    f.pressure = t.quantity("pressure", dim::pressure);
+    if (f.pressure < 0) t.fail("pressure", "must be >= 0");
+    f.velocity = t.pair_or("velocity", dim::velocity, {0.0, 0.0});
+    t.finish();
+    return f;
+  };
+  s.ambient = flow("ambient");
+  s.inflow = flow("inflow");
+  for (int k = 0; k < 4; ++k)
+    if (s.boundary[k] == "inflow" && !s.inflow) top.fail("inflow", "an inflow boundary needs an [inflow] state");
+  s.scheme = parse_scheme(top.table("scheme"));
+}
+
+// [scheme], [interfaces] and [diagnostics]: multimaterial scenes (void where no body is: no
+// ambient).
+void parse_multimaterial_sections(SceneTable& top, Scene& s) {
+  s.scheme = parse_scheme(top.table("scheme"));
+  SceneTable f = top.table("interfaces");
+  s.interfaces.friction = f.quantity_or("friction", dim::none, 0.0);
+  if (s.interfaces.friction < 0) f.fail("friction", "must be >= 0");
+  s.interfaces.band_cells = f.positive_or("band_cells", dim::none, 4.0);
+  if (s.interfaces.band_cells < 2.5 || s.interfaces.band_cells > 8)
+    f.fail("band_cells", "must lie in [2.5, 8] cells (a full CE/SE step reads 2 cells across the interface)");
+  s.interfaces.separation = f.boolean_or("separation", true);
+  s.interfaces.free_surface = f.choice_or("free_surface", {"mirror", "riemann"}, "mirror");
+  s.interfaces.coupling = f.choice_or("coupling", {"ghost_fluid"}, "ghost_fluid");
+  s.interfaces.free_surface_velocity =
+      f.choice_or("free_surface_velocity", {"extrapolated", "ghost"}, "extrapolated");
+  f.finish();
+  SceneTable d = top.table("diagnostics");
+  s.diagnostics.step_budgets = d.boolean_or("step_budgets", false);
+  d.finish();
+  for (int k = 0; k < 4; ++k)
+    if (s.boundary[k] == "inflow") top.fail("boundary", "inflow boundaries are not supported in multimaterial scenes");
+}
+
 }  // namespace
 
 const MaterialSpec* Scene::material(const std::string& n) const {
@@ -292,7 +362,7 @@ Scene parse_scene_text(const std::string& text, const std::string& path,
   // 3. [solver] (the mode decides which keys bodies may have)
   {
     SceneTable t = top.table("solver");
-    s.solver.mode = t.choice_or("mode", {"kinematic", "hydro", "multimaterial"}, "kinematic");
+    s.solver.mode = t.choice_or("mode", scene_modes(), "kinematic");
     s.solver.cfl = t.positive_or("cfl", dim::none, 0.5);
     if (s.solver.cfl > 1.0) t.fail("cfl", "CFL number above 1 is unstable for every scheme here");
     s.solver.dt_max = t.positive_or("dt_max", dim::time, 0.0);
@@ -330,22 +400,6 @@ Scene parse_scene_text(const std::string& text, const std::string& path,
       s.bodies.push_back(b);
     }
   }
-  // 7. [kinematics]: the prescribed velocity field of a kinematic scene.
-  if (s.solver.mode == "kinematic") {
-    top.require_table("kinematics", "a kinematic scene needs a [kinematics] section");
-    SceneTable t = top.table("kinematics");
-    KinematicsSpec k;
-    k.field = t.choice("field", {"translation", "rotation", "single_vortex", "single_vortex_cosine", "deformation"});
-    if (k.field == "translation") k.velocity = t.pair("velocity", dim::velocity);
-    if (k.field == "rotation") {
-      k.center = t.pair("center", dim::length);
-      k.omega = t.quantity("omega", dim::rate);
-    }
-    if (k.field == "deformation" || k.field == "single_vortex_cosine") k.period = t.positive("period", dim::time);
-    k.reverse_at = t.positive_or("reverse_at", dim::time, -1.0);
-    t.finish();
-    s.kinematics = k;
-  }
   // 8. [fronts]: marker tracking options.
   {
     SceneTable t = top.table("fronts");
@@ -360,48 +414,9 @@ Scene parse_scene_text(const std::string& text, const std::string& path,
     f.projection = t.choice_or("projection", {"nearest_segment", "nearest_marker"}, "nearest_segment");
     t.finish();
   }
-  // 9. [ambient], [inflow] and [scheme]: hydro scenes.
-  if (s.solver.mode == "hydro") {
-    auto flow = [&](const char* key) -> std::optional<FlowState> {
-      if (!top.has(key)) return std::nullopt;
-      SceneTable t = top.table(key);
-      FlowState f;
-      f.material = t.string("material");
-      if (!s.material(f.material)) t.fail("material", "unknown material '" + f.material + "'");
-      f.density = t.positive("density", dim::density);
-      f.pressure = t.quantity("pressure", dim::pressure);
-      if (f.pressure < 0) t.fail("pressure", "must be >= 0");
-      f.velocity = t.pair_or("velocity", dim::velocity, {0.0, 0.0});
-      t.finish();
-      return f;
-    };
-    s.ambient = flow("ambient");
-    s.inflow = flow("inflow");
-    for (int k = 0; k < 4; ++k)
-      if (s.boundary[k] == "inflow" && !s.inflow) top.fail("inflow", "an inflow boundary needs an [inflow] state");
-    s.scheme = parse_scheme(top.table("scheme"));
-  }
-  // 9b. [scheme] and [interfaces]: multimaterial scenes (void where no body is: no ambient).
-  if (s.solver.mode == "multimaterial") {
-    s.scheme = parse_scheme(top.table("scheme"));
-    SceneTable f = top.table("interfaces");
-    s.interfaces.friction = f.quantity_or("friction", dim::none, 0.0);
-    if (s.interfaces.friction < 0) f.fail("friction", "must be >= 0");
-    s.interfaces.band_cells = f.positive_or("band_cells", dim::none, 4.0);
-    if (s.interfaces.band_cells < 2.5 || s.interfaces.band_cells > 8)
-      f.fail("band_cells", "must lie in [2.5, 8] cells (a full CE/SE step reads 2 cells across the interface)");
-    s.interfaces.separation = f.boolean_or("separation", true);
-    s.interfaces.free_surface = f.choice_or("free_surface", {"mirror", "riemann"}, "mirror");
-    s.interfaces.coupling = f.choice_or("coupling", {"ghost_fluid"}, "ghost_fluid");
-    s.interfaces.free_surface_velocity =
-        f.choice_or("free_surface_velocity", {"extrapolated", "ghost"}, "extrapolated");
-    f.finish();
-    SceneTable d = top.table("diagnostics");
-    s.diagnostics.step_budgets = d.boolean_or("step_budgets", false);
-    d.finish();
-    for (int k = 0; k < 4; ++k)
-      if (s.boundary[k] == "inflow") top.fail("boundary", "inflow boundaries are not supported in multimaterial scenes");
-  }
+  // 9. The sections of the scene's mode (scene_mode_schemas).
+  for (const auto& m : scene_mode_schemas())
+    if (m.name == s.solver.mode) m.sections(top, s);
   // 10. [output]
   {
     SceneTable t = top.table("output");
@@ -412,6 +427,24 @@ Scene parse_scene_text(const std::string& text, const std::string& path,
   }
   top.finish();
   return s;
+}
+
+const std::vector<SceneModeSchema>& scene_mode_schemas() {
+  static const std::vector<SceneModeSchema> table = {
+      {"kinematic", false, parse_kinematic_sections},
+      {"hydro", true, parse_hydro_sections},
+      {"multimaterial", false, parse_multimaterial_sections},
+  };
+  return table;
+}
+
+const std::vector<std::string>& scene_modes() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> n;
+    for (const auto& m : scene_mode_schemas()) n.push_back(m.name);
+    return n;
+  }();
+  return names;
 }
 
 Scene parse_scene_file(const std::string& path, const std::vector<SceneOverride>& overrides) {

@@ -153,4 +153,16 @@ Scene parse_scene_file(const std::string& path, const std::vector<SceneOverride>
 // Where data/materials.toml lives: $CRATER_DATA_DIR, else the source tree's data/.
 std::string data_dir();
 
+// The scene's schema per mode ([solver] mode): the names of solve/modes.hpp's table (a unit
+// test holds the two equal), whether bodies carry their own state (density, pressure),
+// and the parser of the mode's sections.
+class SceneTable;
+struct SceneModeSchema {
+  std::string name;
+  bool body_state = false;
+  void (*sections)(SceneTable& top, Scene& s);
+};
+const std::vector<SceneModeSchema>& scene_mode_schemas();
+const std::vector<std::string>& scene_modes();
+
 }  // namespace crater

@@ -21,13 +21,11 @@
 #include "core/errors.hpp"
 #include "core/json.hpp"
 #include "core/run_state.hpp"
-#include "postprocess/hydro_metrics.hpp"
-#include "postprocess/kinematic_metrics.hpp"
 #include "postprocess/metrics/case_metrics.hpp"
-#include "postprocess/multimaterial_fields.hpp"
 #include "postprocess/run_folder.hpp"
 #include "postprocess/vtk_export.hpp"
-#include "solve/hydro_model.hpp"
+#include "postprocess/mode_metrics.hpp"
+#include "solve/modes.hpp"
 
 using namespace crater;
 namespace fs = std::filesystem;
@@ -53,60 +51,43 @@ void usage(FILE* out) {
                     "  --raw             the CE/SE unknowns as stored, beside the physical fields, in the .vti files\n");
 }
 
-Json metrics_json(const BodyMetrics& m) {
-  Json j = Json::object();
-  j["markers"] = m.markers;
-  j["front_length"] = m.front_length;
-  j["area_polygon"] = m.area_polygon;
-  j["area_levelset"] = m.area_levelset;
-  j["area_exact"] = m.area_exact;
-  j["area_loss_pct"] = m.area_loss_pct;
-  j["area_loss_levelset_pct"] = m.area_loss_levelset_pct;
-  if (m.exact_shape_known) {
-    j["l1_error"] = m.l1_error;
-    j["exact_length"] = m.exact_length;
-  }
-  return j;
+// The metric families of the run's mode (solve/modes.hpp, postprocess/mode_metrics.hpp).
+std::vector<std::unique_ptr<ModeMetrics>> families_of(const Mode& mode, const Options& o) {
+  std::vector<std::unique_ptr<ModeMetrics>> out;
+  for (const auto& f : mode.post) out.push_back(make_mode_metrics(f, o.metrics, o.out));
+  return out;
 }
 
 // ParaView files, history.csv and plots of one run folder.
-void export_finest(const RunFolder& run, const Options& o, const std::string& name) {
+void export_finest(const RunFolder& run, const Options& o, const std::string& name,
+                   const std::vector<std::unique_ptr<ModeMetrics>>& families) {
   const std::string pv = o.out + "/paraview";
   fs::create_directories(pv);
   std::vector<PvdEntry> pvd;
-  // history.csv: one row per checkpoint (per body for kinematic scenes).
+  // history.csv: one row per checkpoint (per body for the fronts), from the first family
+  // that writes one.
+  const ModeMetrics* history = nullptr;
+  for (const auto& f : families)
+    if (!history && !f->history_header().empty()) history = f.get();
   std::ostringstream hist;
   hist.precision(12);
+  if (history) hist << history->history_header();
   std::unique_ptr<RunState> first;
   for (const auto& path : run.checkpoints) {
-    RunState s = load_run_state(path, attach_models);
-    const bool hydro = s.scene.solver.mode == "hydro";
-    if (!first) {
-      first = std::make_unique<RunState>(load_run_state(path, attach_models));
-      hist << (hydro ? "time,cycle,total_mass,total_energy,min_rho,min_p,max_p\n"
-                     : "time,cycle,body,markers,front_length,area_polygon,area_levelset,area_loss_pct,l1_error\n");
-    }
+    RunState s = load_run_state(path, attach_mode);
+    if (!first) first = std::make_unique<RunState>(load_run_state(path, attach_mode));
     std::string stem = fs::path(path).stem().string();
     if (o.vtk) {
-      write_vti(pv + "/" + name + "_" + stem + ".vti", s,
-                s.scene.solver.mode == "multimaterial" ? multimaterial_fields(s) : VtiExtras{hydro_primitives(s), {}},
-                o.raw);
+      VtiExtras extras;
+      for (const auto& f : families)
+        if (f->vtk_fields(s, extras)) break;
+      write_vti(pv + "/" + name + "_" + stem + ".vti", s, extras, o.raw);
       write_vtp(pv + "/" + name + "_" + stem + ".vtp", s);
       pvd.push_back({s.header.time, 0, name + "_" + stem + ".vti"});
       pvd.push_back({s.header.time, 1, name + "_" + stem + ".vtp"});
       write_pvd(pv + "/" + name + ".pvd", pvd);  // valid after every write
     }
-    if (hydro) {
-      Json m = hydro_metrics(s, *first);
-      hist << s.header.time << "," << s.header.cycle << "," << m["total_rho"].number() << ","
-           << m["total_E"].number() << "," << m["min_rho"].number() << "," << m["min_p"].number() << ","
-           << m["max_p"].number() << "\n";
-      continue;
-    }
-    for (const auto& m : kinematic_metrics(s))
-      hist << s.header.time << "," << s.header.cycle << "," << m.body << "," << m.markers << ","
-           << m.front_length << "," << m.area_polygon << "," << m.area_levelset << "," << m.area_loss_pct
-           << "," << (m.exact_shape_known ? std::to_string(m.l1_error) : std::string("")) << "\n";
+    if (history) history->history_rows(s, *first, hist);
   }
   write_text_atomic(o.out + "/history.csv", hist.str());
   if (o.plot) {
@@ -124,22 +105,26 @@ int post(const Options& o0) {
   // Levels ordered coarse to fine.
   std::vector<std::pair<long long, RunState>> finals;
   for (const auto& r : runs) {
-    RunState s = load_run_state(r.checkpoints.back(), attach_models);
+    RunState s = load_run_state(r.checkpoints.back(), attach_mode);
     long long cells = (long long)s.grid().cells[0] * s.grid().cells[1];
     finals.emplace_back(cells, std::move(s));
   }
   std::vector<std::size_t> order(runs.size());
   for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
   std::sort(order.begin(), order.end(), [&](auto a, auto b) { return finals[a].first < finals[b].first; });
-  const std::string name = o.case_name.empty() ? finals[order.back()].second.scene.name : o.case_name;
+  const RunState& finest = finals[order.back()].second;
+  const std::string name = o.case_name.empty() ? finest.scene.name : o.case_name;
   if (o.out.empty()) o.out = "runs/" + name;
   fs::create_directories(o.out);
-  const bool multimaterial = finals[order.back()].second.scene.solver.mode == "multimaterial";
-  if (!multimaterial && !o.metrics.family.empty())
+  const Mode& mode = mode_of(finest.scene);
+  for (const auto& [k, s] : finals)
+    if (s.scene.solver.mode != finest.scene.solver.mode)
+      throw InputError(s.scene.path + ": a level of mode " + s.scene.solver.mode + " among levels of mode " + mode.name);
+  if (!mode.case_metrics && !o.metrics.family.empty())
     throw InputError("--metrics " + o.metrics.family + ": needs a multimaterial run");
-  if (!multimaterial && !o.metrics.reference.empty())
+  if (!mode.case_metrics && !o.metrics.reference.empty())
     throw InputError("--reference " + o.metrics.reference + ": needs a multimaterial run");
-  CaseMetrics case_metrics(o.metrics, o.out);
+  auto families = families_of(mode, o);
 
   Json summary = Json::object();
   summary["case"] = name;
@@ -155,56 +140,34 @@ int post(const Options& o0) {
     lv["cell_updates_per_s"] = runs[k].wall_s > 0 ? double(runs[k].steps) * finals[k].first / runs[k].wall_s : 0.0;
     lv["time"] = s.header.time;
     lv["checkpoint"] = runs[k].checkpoints.back();
-    // The area change against the run's own first checkpoint: what the tracking lost,
-    // apart from the polygon's initial approximation of the exact shape.
-    RunState first = load_run_state(runs[k].checkpoints.front(), attach_models);
-    auto m0 = kinematic_metrics(first);
-    Json bodies = Json::object();
-    auto ms = kinematic_metrics(s);
-    for (std::size_t b = 0; b < ms.size(); ++b) {
-      Json mj = metrics_json(ms[b]);
-      if (m0[b].area_polygon != 0)
-        mj["area_change_pct"] = (ms[b].area_polygon - m0[b].area_polygon) / m0[b].area_polygon * 100.0;
-      bodies[ms[b].body] = mj;
+    RunState first = load_run_state(runs[k].checkpoints.front(), attach_mode);
+    Json metrics = Json::object();
+    std::string line;
+    for (auto& f : families) {
+      f->level(metrics, runs[k], s, first);
+      line += f->level_line(s, first);
     }
-    if (s.scene.solver.mode == "hydro") {
-      Json hm = hydro_metrics(s, first);
-      lv["metrics"] = hm;
-    } else {
-      lv["metrics"] = bodies;
-      if (s.scene.solver.mode == "multimaterial") case_metrics.add_level(lv["metrics"], runs[k], s);
-    }
+    lv["metrics"] = metrics;
     levels.push(lv);
-    if (!o.quiet && s.scene.solver.mode == "hydro") {
-      Json hm = hydro_metrics(s, first);
-      std::printf("crater-post: %s %d x %d, t = %.6g s: mass change %.3e, energy change %.3e (relative)\n", name.c_str(),
-                  g.cells[0], g.cells[1], s.header.time, hm["mass_change_rel"].number(), hm["energy_change_rel"].number());
-    } else if (!o.quiet) {
-      std::printf("crater-post: %s %d x %d, t = %.6g s:", name.c_str(), g.cells[0], g.cells[1], s.header.time);
-      for (const auto& m : kinematic_metrics(s)) {
-        std::printf(" %s area loss %.4g %% (level set %.4g %%)", m.body.c_str(), m.area_loss_pct, m.area_loss_levelset_pct);
-        if (m.exact_shape_known) std::printf(", L1 %.4g", m.l1_error);
-      }
-      std::printf("\n");
-    }
+    if (!o.quiet)
+      std::printf("crater-post: %s %d x %d, t = %.6g s%s\n", name.c_str(), g.cells[0], g.cells[1], s.header.time,
+                  line.c_str());
   }
   summary["levels"] = levels;
   Json ref = Json::object();
   ref["exact"] = "initial shape mapped by the exact flow map (translation, rotation; reversed fields at their return time)";
   ref["l1_error"] = "area of the symmetric difference between front and exact shape, divided by the exact length (Wu et al. 2014 eq. 32)";
   summary["reference"] = ref;
-  if (multimaterial) case_metrics.finish(summary);
+  for (const auto& f : families) f->finish(summary, finest);
   write_text_atomic(o.out + "/summary.json", summary.dump());
-  export_finest(runs[order.back()], o, name);
-  if (finals[order.back()].second.scene.solver.mode == "hydro")
-    write_profile_csv(o.out + "/profile.csv", finals[order.back()].second);
+  export_finest(runs[order.back()], o, name, families);
   if (!o.quiet) std::printf("crater-post: wrote %s/summary.json, %s/paraview/%s.pvd, %s/history.csv\n", o.out.c_str(), o.out.c_str(), name.c_str(), o.out.c_str());
   return kExitOk;
 }
 
 int verify(const Options& o) {
   for (const auto& path : o.inputs) {
-    RunState s = load_run_state(path, attach_models);  // reads every dataset; Fletcher32 checks each
+    RunState s = load_run_state(path, attach_mode);  // reads every dataset; Fletcher32 checks each
     if (!o.quiet) std::printf("crater-post: %s: verified (cycle %lld, t = %.6g s, %zu fields, %zu fronts)\n", path.c_str(), s.header.cycle, s.header.time, s.registry.entries().size(), s.fronts.size());
   }
   return kExitOk;

@@ -6,9 +6,7 @@
 #include "core/errors.hpp"
 #include "core/levelset.hpp"
 #include "preprocess/bodies.hpp"
-#include "solve/hydro_model.hpp"
-#include "solve/kinematic_step.hpp"
-#include "solve/multimaterial/multimaterial_model.hpp"
+#include "solve/modes.hpp"
 
 namespace crater {
 
@@ -87,9 +85,7 @@ RunState build_initial_state(const Scene& scene) {
   // 3. Bodies must not overlap.
   check_overlaps(s);
   // 4. Initial fields of the scene's mode.
-  if (scene.solver.mode == "kinematic") KinematicStepper(s.scene).fill_fields(s, 0.0);
-  if (scene.solver.mode == "hydro") HydroModel::attach(s)->set_initial(s);
-  if (scene.solver.mode == "multimaterial") multimaterial::MultiModel::attach(s)->set_initial(s);
+  set_initial_state(s);
   return s;
 }
 

@@ -12,7 +12,7 @@
 #include "core/errors.hpp"
 #include "core/json.hpp"
 #include "core/run_state.hpp"
-#include "solve/hydro_model.hpp"
+#include "solve/modes.hpp"
 #include "solve/stepper.hpp"
 
 namespace crater {
@@ -54,7 +54,7 @@ void append_run_log(const std::string& dir, const std::string& from, long long c
 int run_solver(const SolveOptions& o) {
   namespace fs = std::filesystem;
   // 1. Read the checkpoint and the scene embedded in it.
-  RunState s = load_run_state(o.checkpoint, attach_models);
+  RunState s = load_run_state(o.checkpoint, attach_mode);
   const Scene& scene = s.scene;
   const Grid& g = scene.grid;
   const std::string out_dir = o.out_dir.empty()
@@ -82,14 +82,12 @@ int run_solver(const SolveOptions& o) {
                 scene.solver.cfl, t_end,
                 cycle_end >= 0 ? (" or cycle " + std::to_string(cycle_end)).c_str() : "",
                 scene.output.every_steps, scene.output.every_time, omp_get_max_threads());
-    if (scene.solver.mode == "kinematic")
-      std::printf("  fronts: interpolation %s, insertion %s, merge below %.3g d, insert above %.3g d, projection %s\n",
-                scene.fronts.interpolation.c_str(), scene.fronts.insertion.c_str(),
-                scene.fronts.merge_below, scene.fronts.insert_above, scene.fronts.projection.c_str());
+  }
+  std::unique_ptr<Stepper> stepper = make_stepper(s);
+  if (!o.quiet) {
+    std::printf("%s", stepper->describe().c_str());
     std::fflush(stdout);
   }
-
-  std::unique_ptr<Stepper> stepper = make_stepper(s);
   stepper->set_output_folder(out_dir);
   g_stop_signal = 0;
   std::signal(SIGINT, on_signal);

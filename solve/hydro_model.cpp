@@ -7,7 +7,6 @@
 
 #include "core/errors.hpp"
 #include "core/levelset.hpp"
-#include "solve/multimaterial/multimaterial_step.hpp"
 #include "solve/materials/registry.hpp"
 #include "solve/scheme_setup.hpp"
 
@@ -122,14 +121,6 @@ void HydroModel::set_initial(const RunState& s) {
   });
 }
 
-std::shared_ptr<HydroModel> hydro_model(const RunState& s) {
-  if (s.scene.solver.mode != "hydro" || !s.model) return nullptr;
-  return std::static_pointer_cast<HydroModel>(s.model);
-}
-
-void attach_models(RunState& s) {
-  if (s.scene.solver.mode == "hydro") HydroModel::attach(s);
-  if (s.scene.solver.mode == "multimaterial") multimaterial::attach_multimaterial(s);
-}
+std::shared_ptr<HydroModel> hydro_model(const RunState& s) { return std::dynamic_pointer_cast<HydroModel>(s.model); }
 
 }  // namespace crater

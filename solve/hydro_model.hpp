@@ -7,10 +7,11 @@
 
 #include "core/run_state.hpp"
 #include "solve/cese/solver.hpp"
+#include "solve/stepper.hpp"
 
 namespace crater {
 
-class HydroModel {
+class HydroModel final : public ModeModel {
  public:
   explicit HydroModel(const Scene& scene);
   cese::Solver& solver() { return *solver_; }
@@ -25,10 +26,10 @@ class HydroModel {
   std::unique_ptr<cese::Solver> solver_;
 };
 
-// The hydro model of a state loaded with attach_models (nullptr for other modes).
-std::shared_ptr<HydroModel> hydro_model(const RunState& s);
+// The hydro mode's stepper (solve/hydro_step.cpp).
+std::unique_ptr<Stepper> make_hydro_stepper(RunState& s);
 
-// The ModelFields callback for load_run_state: attaches a HydroModel to hydro scenes.
-void attach_models(RunState& s);
+// The hydro model of a state (nullptr where the state's mode has none).
+std::shared_ptr<HydroModel> hydro_model(const RunState& s);
 
 }  // namespace crater

@@ -1,10 +1,8 @@
-// The hydro mode's stepper, and the factory of steppers by mode.
+// The hydro mode's stepper (solve/modes.cpp lists it).
 #include <cstdio>
 
 #include "core/errors.hpp"
 #include "solve/hydro_model.hpp"
-#include "solve/kinematic_step.hpp"
-#include "solve/multimaterial/multimaterial_step.hpp"
 #include "solve/stepper.hpp"
 
 namespace crater {
@@ -39,11 +37,9 @@ class HydroStepper : public Stepper {
 
 }  // namespace
 
-std::unique_ptr<Stepper> make_stepper(RunState& s) {
-  if (s.scene.solver.mode == "kinematic") return std::make_unique<KinematicStepper>(s.scene);
-  if (s.scene.solver.mode == "multimaterial") return multimaterial::make_multimaterial_stepper(s);
+std::unique_ptr<Stepper> make_hydro_stepper(RunState& s) {
   if (auto m = hydro_model(s)) return std::make_unique<HydroStepper>(s, m);
-  throw RunError(s.scene.path + ": hydro scene loaded without its model fields (attach_models)");
+  throw RunError(s.scene.path + ": hydro scene loaded without its model fields (attach_mode)");
 }
 
 }  // namespace crater

@@ -85,6 +85,14 @@ double KinematicStepper::next_event_after(double t) const {
 
 namespace crater {
 
+std::string KinematicStepper::describe() const {
+  char buf[256];
+  std::snprintf(buf, sizeof buf, "  fronts: interpolation %s, insertion %s, merge below %.3g d, insert above %.3g d, projection %s\n",
+                scene_.fronts.interpolation.c_str(), scene_.fronts.insertion.c_str(), scene_.fronts.merge_below,
+                scene_.fronts.insert_above, scene_.fronts.projection.c_str());
+  return buf;
+}
+
 std::string KinematicStepper::norm(const RunState& s) const {
   double area = 0;
   std::size_t markers = 0;

@@ -23,6 +23,8 @@ class KinematicStepper : public Stepper {
   double next_event_after(double t) const override;
   // Marker count and enclosed area.
   std::string norm(const RunState& s) const override;
+  // The front tracking options.
+  std::string describe() const override;
 
  private:
   const Scene& scene_;

@@ -1,7 +1,7 @@
 #pragma once
 // What the time loop asks of a scene's mode: a stable step, one step, the fields of an
 // output, the instants a step must land on, and a checksum-like norm for the progress
-// line. One implementation per mode (kinematic, hydro).
+// line. One implementation per mode (solve/modes.hpp lists them).
 #include <limits>
 #include <memory>
 #include <string>
@@ -22,12 +22,11 @@ class Stepper {
   virtual std::string norm(const RunState& s) const = 0;
   // The folder the run's checkpoints go to (for diagnostics files written beside them).
   virtual void set_output_folder(const std::string& /*folder*/) {}
+  // The mode's effective options, lines of the run's opening echo ("" where none beyond
+  // the scene's [solver]).
+  virtual std::string describe() const { return ""; }
   // Where a step spends its time, one line per stage ("" where the mode has no stages).
   virtual std::string stage_report() const { return ""; }
 };
-
-// The stepper of the scene's mode. For hydro scenes, s must have been loaded with
-// attach_models (solve/hydro_model.hpp).
-std::unique_ptr<Stepper> make_stepper(RunState& s);
 
 }  // namespace crater

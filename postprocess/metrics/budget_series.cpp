@@ -4,7 +4,7 @@
 #include <map>
 
 #include "core/errors.hpp"
-#include "solve/hydro_model.hpp"
+#include "solve/modes.hpp"
 #include "solve/multimaterial/multimaterial_model.hpp"
 
 namespace crater {
@@ -21,7 +21,7 @@ BudgetSeries read_budget_series(const std::vector<std::string>& checkpoints) {
   BudgetSeries out;
   std::vector<std::vector<double>> all;
   for (const auto& path : checkpoints) {
-    RunState s = load_run_state(path, attach_models);
+    RunState s = load_run_state(path, attach_mode);
     std::vector<std::string> names;
     std::vector<std::vector<double>> rows;
     budget_log_of(s, names, rows);

@@ -6,7 +6,7 @@
 
 #include "core/errors.hpp"
 #include "postprocess/metrics/axial_column.hpp"
-#include "solve/hydro_model.hpp"
+#include "solve/modes.hpp"
 #include "solve/multimaterial/impact_exact.hpp"
 
 namespace crater {
@@ -63,7 +63,7 @@ Json impact_1d_reference(const Scene& scene) {
 
 MetricList impact_1d_metrics(const RunFolder& run, const BudgetSeries& b, const std::string& profile_csv) {
   std::vector<RunState> states;
-  for (const auto& p : run.checkpoints) states.push_back(load_run_state(p, attach_models));
+  for (const auto& p : run.checkpoints) states.push_back(load_run_state(p, attach_mode));
   const Scene& scene = states.front().scene;
   const std::string flyer_mat = body_named(scene, "flyer").material, target_mat = body_named(scene, "target").material;
   const auto ex = exact_match(scene);

@@ -9,7 +9,7 @@
 #include "postprocess/metrics/axial_column.hpp"
 #include "postprocess/metrics/wilkins_reference.hpp"
 #include "postprocess/metrics/numpy_like.hpp"
-#include "solve/hydro_model.hpp"
+#include "solve/modes.hpp"
 
 namespace crater {
 
@@ -95,7 +95,7 @@ MetricList wilkins_free_metrics(const RunFolder& run, const std::string& out_dir
   std::vector<Snapshot> snaps;
   Scene scene;
   for (const auto& path : run.checkpoints) {
-    RunState s = load_run_state(path, attach_models);
+    RunState s = load_run_state(path, attach_mode);
     if (snaps.empty()) scene = s.scene;
     const std::string tm = wilkins_body(s.scene, "target").material, fm = wilkins_body(s.scene, "flyer").material;
     Snapshot sn;

@@ -159,9 +159,6 @@ void MultiModel::step(RunState& s, double t, double dt) {
   }
 }
 
-std::shared_ptr<MultiModel> multi_model(const RunState& s) {
-  if (s.scene.solver.mode != "multimaterial" || !s.model) return nullptr;
-  return std::static_pointer_cast<MultiModel>(s.model);
-}
+std::shared_ptr<MultiModel> multi_model(const RunState& s) { return std::dynamic_pointer_cast<MultiModel>(s.model); }
 
 }  // namespace crater::multimaterial

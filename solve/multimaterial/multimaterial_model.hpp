@@ -35,7 +35,7 @@
 
 namespace crater::multimaterial {
 
-class MultiModel {
+class MultiModel final : public ModeModel {
  public:
   explicit MultiModel(const Scene& scene);
   // Registers every material's solver arrays (materials/<m>/<name>) and the budget log,

@@ -12,7 +12,8 @@ namespace {
 
 class MultiStepper : public Stepper {
  public:
-  MultiStepper(RunState& s, std::shared_ptr<MultiModel> m) : model_(std::move(m)), cfl_(s.scene.solver.cfl) {
+  MultiStepper(RunState& s, std::shared_ptr<MultiModel> m)
+      : model_(std::move(m)), scene_(s.scene), cfl_(s.scene.solver.cfl) {
     for (auto& mat : model_->materials()) {
       mat.solver->set_time(s.header.time);
       mat.solver->set_cycle(s.header.cycle);
@@ -39,6 +40,19 @@ class MultiStepper : public Stepper {
     return buf;
   }
   void set_output_folder(const std::string& folder) override { model_->set_output_folder(folder); }
+  std::string describe() const override {
+    const InterfaceSpec& f = scene_.interfaces;
+    std::string out = "  materials:";
+    for (const auto& m : model_->materials()) out += " " + m.name + " (" + m.physics->name() + ")";
+    char buf[256];
+    std::snprintf(buf, sizeof buf, "\n  interfaces: coupling %s, band %.3g cells, friction %.3g, separation %s, free surface %s, "
+                  "free-surface velocity %s\n  step:", f.coupling.c_str(), f.band_cells, f.friction,
+                  f.separation ? "on" : "off", f.free_surface.c_str(), f.free_surface_velocity.c_str());
+    out += buf;
+    const auto names = model_->stage_names();
+    for (std::size_t k = 0; k < names.size(); ++k) out += (k ? ", " : " ") + names[k];
+    return out + "\n";
+  }
   // The share of the step in each stage (the serial stages show up here).
   std::string stage_report() const override {
     const auto names = model_->stage_names();
@@ -56,6 +70,7 @@ class MultiStepper : public Stepper {
 
  private:
   std::shared_ptr<MultiModel> model_;
+  Scene scene_;
   double cfl_;
 };
 
@@ -63,10 +78,8 @@ class MultiStepper : public Stepper {
 
 std::unique_ptr<Stepper> make_multimaterial_stepper(RunState& s) {
   auto m = multi_model(s);
-  if (!m) throw RunError(s.scene.path + ": multimaterial scene loaded without its model fields (attach_models)");
+  if (!m) throw RunError(s.scene.path + ": multimaterial scene loaded without its model fields (attach_mode)");
   return std::make_unique<MultiStepper>(s, m);
 }
-
-void attach_multimaterial(RunState& s) { MultiModel::attach(s); }
 
 }  // namespace crater::multimaterial
