@@ -82,18 +82,28 @@ void export_finest(const RunFolder& run, const Options& o, const std::string& na
       for (const auto& f : families)
         if (f->vtk_fields(s, extras)) break;
       write_vti(pv + "/" + name + "_" + stem + ".vti", s, extras, o.raw);
-      write_vtp(pv + "/" + name + "_" + stem + ".vtp", s);
+      write_fronts_vtu(pv + "/" + name + "_" + stem + "_fronts.vtu", s);
       pvd.push_back({s.header.time, 0, name + "_" + stem + ".vti"});
-      pvd.push_back({s.header.time, 1, name + "_" + stem + ".vtp"});
+      pvd.push_back({s.header.time, 1, name + "_" + stem + "_fronts.vtu"});
       write_pvd(pv + "/" + name + ".pvd", pvd);  // valid after every write
     }
     if (history) history->history_rows(s, *first, hist);
   }
   write_text_atomic(o.out + "/history.csv", hist.str());
-  if (o.plot) {
+  if (o.plot && o.vtk) {
+    // The plot reads the fronts crater-post just wrote (through meshio), the grid's box
+    // and each file's time from here.
+    const Grid& g = first->grid();
+    char box[160];
+    std::snprintf(box, sizeof box, " --box %.17g %.17g %.17g %.17g", g.lower[0], g.upper[0], g.lower[1], g.upper[1]);
     std::string cmd = "/usr/bin/python3 " + std::string(CRATER_SOURCE_DIR) + "/postprocess/plots/fronts.py -o '" +
-                      o.out + "/fronts.png' --title '" + name + "'";
-    for (const auto& p : run.checkpoints) cmd += " '" + p + "'";
+                      o.out + "/fronts.png' --title '" + name + "'" + box;
+    for (const auto& e : pvd)
+      if (e.part == 1) {
+        char t[40];
+        std::snprintf(t, sizeof t, "%.9g", e.time);
+        cmd += std::string(" --frame ") + t + " '" + pv + "/" + e.file + "'";
+      }
     if (std::system(cmd.c_str()) != 0) std::fprintf(stderr, "crater-post: warning: the fronts plot failed\n");
   }
 }

@@ -98,11 +98,13 @@ void write_vti(const std::string& path, const RunState& s, const VtiExtras& extr
   write_text_atomic(path, os.str());
 }
 
-void write_vtp(const std::string& path, const RunState& s) {
+// The fronts as an unstructured grid of line cells (one per marker link): ParaView reads it
+// like a polyline, and so does meshio (the Python side reads the fronts through it).
+void write_fronts_vtu(const std::string& path, const RunState& s) {
   std::vector<double> pts;
   std::vector<std::int64_t> conn, offsets;
-  std::vector<std::int32_t> front_id;
-  std::vector<std::int32_t> marker_front;
+  std::vector<std::uint8_t> types;
+  std::vector<std::int32_t> link_front, marker_front;
   std::int64_t base = 0;
   for (std::size_t f = 0; f < s.fronts.size(); ++f) {
     const Front& fr = s.fronts[f];
@@ -113,24 +115,25 @@ void write_vtp(const std::string& path, const RunState& s) {
       pts.push_back(0.0);
       marker_front.push_back(std::int32_t(f));
     }
-    if (n >= 2) {
-      for (std::size_t k = 0; k < n; ++k) conn.push_back(base + std::int64_t(k));
-      if (fr.closed) conn.push_back(base);
-      offsets.push_back(std::int64_t(conn.size()));
-      front_id.push_back(std::int32_t(f));
-    }
+    if (n >= 2)
+      for (std::size_t k = 0; k < fr.link_count(); ++k) {
+        conn.push_back(base + std::int64_t(k));
+        conn.push_back(base + std::int64_t((k + 1) % n));
+        offsets.push_back(std::int64_t(conn.size()));
+        types.push_back(3);  // VTK_LINE
+        link_front.push_back(std::int32_t(f));
+      }
     base += std::int64_t(n);
   }
   std::ostringstream os;
   os << "<?xml version=\"1.0\"?>\n"
-     << "<VTKFile type=\"PolyData\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt64\">\n"
-     << "  <PolyData>\n"
+     << "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt64\">\n"
+     << "  <UnstructuredGrid>\n"
      << "    <FieldData>\n" << data_array("TIME", "Float64", 1, std::vector<double>{s.header.time}) << "    </FieldData>\n"
-     << "    <Piece NumberOfPoints=\"" << base << "\" NumberOfVerts=\"0\" NumberOfLines=\"" << offsets.size()
-     << "\" NumberOfStrips=\"0\" NumberOfPolys=\"0\">\n"
+     << "    <Piece NumberOfPoints=\"" << base << "\" NumberOfCells=\"" << offsets.size() << "\">\n"
      << "      <Points>\n" << data_array("Points", "Float64", 3, pts) << "      </Points>\n"
      << "      <PointData>\n" << data_array("front", "Int32", 1, marker_front);
-  // Per-marker attributes present on every front (others are left out of the .vtp).
+  // Per-marker attributes present on every front (others are left out of the file).
   if (!s.fronts.empty())
     for (const auto& attribute : s.fronts[0].attributes) {
       const std::string& name = attribute.first;
@@ -145,9 +148,9 @@ void write_vtp(const std::string& path, const RunState& s) {
       if (everywhere) os << data_array(name, "Float64", 1, all);
     }
   os << "      </PointData>\n"
-     << "      <CellData>\n" << data_array("front", "Int32", 1, front_id) << "      </CellData>\n"
-     << "      <Lines>\n" << data_array("connectivity", "Int64", 1, conn) << data_array("offsets", "Int64", 1, offsets)
-     << "      </Lines>\n    </Piece>\n  </PolyData>\n</VTKFile>\n";
+     << "      <CellData>\n" << data_array("front", "Int32", 1, link_front) << "      </CellData>\n"
+     << "      <Cells>\n" << data_array("connectivity", "Int64", 1, conn) << data_array("offsets", "Int64", 1, offsets)
+     << data_array("types", "UInt8", 1, types) << "      </Cells>\n    </Piece>\n  </UnstructuredGrid>\n</VTKFile>\n";
   write_text_atomic(path, os.str());
 }
 

@@ -1,6 +1,7 @@
 #pragma once
-// ParaView files: .vti (grid fields, interior cells and nodes), .vtp (marker fronts as
-// polylines with per-marker attributes), .pvd (time index). r on x, z on y.
+// ParaView files: .vti (grid fields, interior cells and nodes), _fronts.vtu (marker fronts
+// as line cells with per-marker attributes; an unstructured grid, so that meshio reads it
+// too), .pvd (time index). r on x, z on y.
 // VTK XML with inline base64 binary data; every file is written atomically, so a .pvd is
 // valid after every write.
 #include <string>
@@ -21,7 +22,9 @@ struct VtiExtras {
 // variables and their derivatives, ghost and dormant states included), which only
 // raw_unknowns writes: the physical fields in extras are what a reader wants.
 void write_vti(const std::string& path, const RunState& s, const VtiExtras& extras, bool raw_unknowns);
-void write_vtp(const std::string& path, const RunState& s);
+// The marker fronts as line cells (.vtu), one per link, with the front index per cell and
+// per marker and the per-marker attributes every front carries.
+void write_fronts_vtu(const std::string& path, const RunState& s);
 
 struct PvdEntry {
   double time;
