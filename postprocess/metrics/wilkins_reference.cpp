@@ -21,17 +21,6 @@ double longitudinal_speed(const exact::EpMaterial& m, const exact::EpState& s) {
   return std::sqrt(cb2 + 4 * m.G / (3 * s.rho));
 }
 
-Json state_json(const exact::EpState& s) {
-  Json j = Json::object();
-  j["rho"] = s.rho;
-  j["u"] = s.u;
-  j["p"] = s.p;
-  j["sxx"] = s.sxx;
-  j["sigma_xx"] = s.sigma_xx();
-  j["e"] = s.e;
-  return j;
-}
-
 }  // namespace
 
 const BodySpec& wilkins_body(const Scene& scene, const std::string& name) {
@@ -88,9 +77,9 @@ Json wilkins_free_reference(const Scene& scene) {
   two["waves"] = P.waves();
   two["precursor_speed_m_per_s"] = P.precursor_speed();
   two["plastic_speed_m_per_s"] = P.plastic_speed();
-  two["ahead"] = state_json(P.ahead());
-  two["middle"] = state_json(P.middle());
-  two["behind"] = state_json(P.behind());
+  two["ahead"] = exact::to_json(P.ahead());
+  two["middle"] = exact::to_json(P.middle());
+  two["behind"] = exact::to_json(P.behind());
   Json rel = Json::object();
   rel["flyer_thickness_m"] = ex.flyer_thickness;
   rel["precursor_at_free_face_s"] = r.t1;

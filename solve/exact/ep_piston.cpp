@@ -82,4 +82,15 @@ EpState EpPiston::sample(double xi) const {
   return s2_;
 }
 
+Json to_json(const EpState& s) {
+  Json j = Json::object();
+  j["rho"] = s.rho;
+  j["u"] = s.u;
+  j["p"] = s.p;
+  j["sxx"] = s.sxx;
+  j["sigma_xx"] = s.sigma_xx();
+  j["e"] = s.e;
+  return j;
+}
+
 }  // namespace crater::exact

@@ -12,6 +12,8 @@
 // the precursor (overdriven) a single plastic shock from rest.
 #include <functional>
 
+#include "core/json.hpp"
+
 namespace crater::exact {
 
 struct EpMaterial {
@@ -25,6 +27,9 @@ struct EpState {
   double rho = 0, u = 0, p = 0, e = 0, sxx = 0;
   double sigma_xx() const { return -p + sxx; }  // total axial stress, tension positive
 };
+
+// The state as the verification reports write it: rho, u, p, sxx, sigma_xx, e.
+Json to_json(const EpState& s);
 
 class EpPiston {
  public:

@@ -111,17 +111,6 @@ void excursions(const std::vector<double>& x, const std::vector<double>& q, doub
   under /= std::fabs(jump);
 }
 
-Json state_json(const exact::EpState& s) {
-  Json j = Json::object();
-  j["rho"] = s.rho;
-  j["u"] = s.u;
-  j["p"] = s.p;
-  j["sxx"] = s.sxx;
-  j["sigma_xx"] = s.sigma_xx();
-  j["e"] = s.e;
-  return j;
-}
-
 }  // namespace
 
 PistonResult run_piston(const PistonSetup& s) {
@@ -283,9 +272,9 @@ PistonResult run_piston(const PistonSetup& s) {
   R["waves"] = ex.waves();
   R["precursor_speed_m_per_s"] = ex.precursor_speed();
   R["plastic_speed_m_per_s"] = ex.plastic_speed();
-  R["ahead"] = state_json(s0);
-  R["middle"] = state_json(s1);
-  R["behind"] = state_json(s2);
+  R["ahead"] = exact::to_json(s0);
+  R["middle"] = exact::to_json(s1);
+  R["behind"] = exact::to_json(s2);
 
   const char* cx = s.axis == PistonAxis::x ? "x" : s.axis == PistonAxis::r ? "r" : "z";
   out.header = {cx, "rho", "u", "p", "sxx", "sigma_xx", "eps_p", "rho_exact", "u_exact",
