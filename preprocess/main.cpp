@@ -13,6 +13,7 @@
 #include "core/levelset.hpp"
 #include "core/scene.hpp"
 #include "preprocess/initial_state.hpp"
+#include "preprocess/resources.hpp"
 
 using namespace crater;
 namespace fs = std::filesystem;
@@ -25,6 +26,8 @@ static void usage(FILE* out) {
                "            VALUE a TOML value ('[80, 208]', '\"40 us\"', '[0, \"-250 m/s\"]')\n"
                "  -o DIR    output folder (default: runs/<scene name>)\n"
                "  --check   validate the scene (and build its geometry), write nothing\n"
+               "  Both print the memory the run needs and its cell updates to the end time; a scene\n"
+               "  whose grid arrays exceed the memory available is refused (exit 2) before they exist.\n"
                "  --force   replace checkpoints already in DIR\n"
                "  -q        quiet\n");
 }
@@ -54,15 +57,28 @@ int main(int argc, char** argv) {
     Scene scene = parse_scene_file(scene_path, overrides);
     if (!quiet)
       for (const auto& o : effective_overrides(overrides)) std::printf("crater-pre: --set %s\n", o.text().c_str());
-    // 2. Build its geometry, fronts, level sets and fields (validates the geometry too).
+    // 2. The memory its grid arrays will take, from the mode's model on small grids: a
+    // scene that does not fit in the memory available now is refused before any of them
+    // is allocated.
+    const MemoryEstimate memory = estimate_memory(scene);
+    const double available = available_memory();
+    if (available >= 0 && memory.total > available)
+      throw InputError(scene_path + ": grid " + std::to_string(scene.grid.cells[0]) + " x " + std::to_string(scene.grid.cells[1]) +
+                       ": the run needs " + format_bytes(memory.total) + " of memory for its grid arrays, this machine has " +
+                       format_bytes(available) + " available (MemAvailable in /proc/meminfo); coarsen the grid");
+    // 3. Build its geometry, fronts, level sets and fields (validates the geometry too).
     RunState s = build_initial_state(scene);
     std::size_t markers = 0;
     for (const auto& f : s.fronts) markers += f.size();
+    auto resources = [&]() { return describe_resources(memory, marker_memory(s.fronts), available, project_run(s)); };
     if (check) {
-      if (!quiet) std::printf("crater-pre: %s: scene '%s' is valid (%zu bodies, %zu markers)\n", scene_path.c_str(), scene.name.c_str(), scene.bodies.size(), markers);
+      if (!quiet) {
+        std::printf("crater-pre: %s: scene '%s' is valid (%zu bodies, %zu markers)\n", scene_path.c_str(), scene.name.c_str(), scene.bodies.size(), markers);
+        std::printf("%s", resources().c_str());
+      }
       return kExitOk;
     }
-    // 3. Write checkpoint 0, refusing to mix with another run's checkpoints.
+    // 4. Write checkpoint 0, refusing to mix with another run's checkpoints.
     if (out_dir.empty()) out_dir = "runs/" + scene.name;
     fs::create_directories(out_dir);
     static const std::regex ckpt("[0-9]{4,}\\.h5");
@@ -81,6 +97,8 @@ int main(int argc, char** argv) {
         std::printf("  body %-12s %6zu markers, %s, area %.6e m^2, length %.6e m\n", f.body.c_str(), f.size(),
                     f.closed ? "closed" : (f.ends_on_axis ? "open, ends on axis" : "open"), polygon_area(f), front_length(f));
       std::printf("  wrote %s\n", path.c_str());
+      // After the checkpoint: the projection builds the mode's stepper on the state.
+      std::printf("%s", resources().c_str());
     }
     return kExitOk;
   });

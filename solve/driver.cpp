@@ -73,6 +73,7 @@ int run_solver(const SolveOptions& o) {
   if (o.until >= 0) t_end = std::min(t_end, o.until);
   const long long cycle_start = s.header.cycle;
   const long long cycle_end = o.steps >= 0 ? cycle_start + o.steps : -1;
+  const double t_start = s.header.time;
 
   if (!o.quiet) {
     std::printf("crater-solve %s: %s from %s (cycle %lld, t = %.6g s)\n", CRATER_VERSION,
@@ -153,8 +154,11 @@ int run_solver(const SolveOptions& o) {
     double wall = seconds_since(t0);
     if (!o.quiet && wall - last_print >= o.progress_seconds) {
       last_print = wall;
-      double frac = (s.header.time) / t_end;
-      double eta = frac > 0 ? wall * (1 - frac) / std::max(1e-12, frac - 0.0) : 0;
+      // The share of this segment done: in time since the segment's start (a restart
+      // begins part way), or in steps where --steps ends it sooner.
+      double frac = t_end > t_start ? (s.header.time - t_start) / (t_end - t_start) : 0;
+      if (cycle_end >= 0) frac = std::max(frac, double(s.header.cycle - cycle_start) / double(cycle_end - cycle_start));
+      double eta = frac > 0 ? wall * (1 - frac) / frac : 0;
       std::printf("cycle %8lld  t %.6e  dt %.3e  wall %7.1f s  ETA %7.1f s  %.3e cells/s  %s\n",
                   s.header.cycle, s.header.time, dt, wall, eta,
                   double(steps_done) * g.cells[0] * g.cells[1] / std::max(wall, 1e-9), stepper->norm(s).c_str());

@@ -17,6 +17,19 @@ void attach_kinematic(RunState& s) {
   s.registry.add("kinematics/v", Location::node, s.velocity->v, s.grid());
 }
 
+std::vector<ModeSolver> hydro_solvers(const RunState& s) {
+  auto m = hydro_model(s);
+  if (!m) return {};
+  return {{m->material(), &m->solver()}};
+}
+
+std::vector<ModeSolver> multimaterial_solvers(const RunState& s) {
+  std::vector<ModeSolver> out;
+  if (auto m = multimaterial::multi_model(s))
+    for (const auto& mat : m->materials()) out.push_back({mat.name, mat.solver.get()});
+  return out;
+}
+
 }  // namespace
 
 const std::vector<Mode>& modes() {
@@ -24,14 +37,20 @@ const std::vector<Mode>& modes() {
       {"kinematic", "fronts moved by a prescribed velocity field ([kinematics]); no hydrodynamics",
        attach_kinematic, [](RunState& s) { KinematicStepper(s.scene).fill_fields(s, 0.0); },
        [](RunState& s) -> std::unique_ptr<Stepper> { return std::make_unique<KinematicStepper>(s.scene); },
-       {"fronts"}, false},
+       {"fronts"}, false, nullptr,
+       // make translate, 200 x 200 (solve_log.jsonl)
+       4.1e7, "make translate at 200 x 200"},
       {"hydro", "one material's flow over the whole grid (CE/SE), [ambient] around the bodies",
        [](RunState& s) { HydroModel::attach(s); }, [](RunState& s) { hydro_model(s)->set_initial(s); },
-       make_hydro_stepper, {"hydro"}, false},
+       make_hydro_stepper, {"hydro"}, false, hydro_solvers,
+       // bench-cese's CE/SE Euler kernel (an elastic-plastic solid costs up to 13 times more)
+       1.0e7, "bench-cese, Euler gas"},
       {"multimaterial", "one CE/SE solver per material, coupled at the tracked fronts; void elsewhere",
        [](RunState& s) { multimaterial::MultiModel::attach(s); },
        [](RunState& s) { multimaterial::multi_model(s)->set_initial(s); }, multimaterial::make_multimaterial_stepper,
-       {"fronts", "materials"}, true},
+       {"fronts", "materials"}, true, multimaterial_solvers,
+       // make taylor, copper at 80 x 208 (solve_log.jsonl), one material
+       5.7e5, "make taylor at 80 x 208, copper, per material"},
   };
   return table;
 }
@@ -53,5 +72,10 @@ void set_initial_state(RunState& s) {
 }
 
 std::unique_ptr<Stepper> make_stepper(RunState& s) { return mode_of(s.scene).stepper(s); }
+
+std::vector<ModeSolver> mode_solvers(const RunState& s) {
+  const Mode& m = mode_of(s.scene);
+  return m.solvers ? m.solvers(s) : std::vector<ModeSolver>{};
+}
 
 }  // namespace crater

@@ -13,6 +13,14 @@
 
 namespace crater {
 
+namespace cese { class Solver; }
+
+// One CE/SE solver of a mode's model and the material it marches.
+struct ModeSolver {
+  std::string material;
+  const cese::Solver* solver;
+};
+
 struct Mode {
   std::string name;
   std::string summary;
@@ -26,6 +34,13 @@ struct Mode {
   std::vector<std::string> post;
   // Whether crater-post's case metrics (--metrics NAME, --reference) apply.
   bool case_metrics = false;
+  // The CE/SE solvers of the attached model, one per material (none for kinematic scenes):
+  // crater-pre's resource estimate reads their vertex and centre levels.
+  std::vector<ModeSolver> (*solvers)(const RunState& s) = nullptr;
+  // Cell updates per second on 1 thread (grid cells x steps / wall, per solver where the
+  // mode has several), measured in this project, and where: crater-pre's wall-time projection.
+  double cells_per_s = 0;
+  const char* cells_per_s_source = "";
 };
 
 const std::vector<Mode>& modes();
@@ -38,5 +53,7 @@ void attach_mode(RunState& s);
 // crater-pre: attach, then the initial state.
 void set_initial_state(RunState& s);
 std::unique_ptr<Stepper> make_stepper(RunState& s);
+// The mode's solvers of an attached state (Mode::solvers).
+std::vector<ModeSolver> mode_solvers(const RunState& s);
 
 }  // namespace crater

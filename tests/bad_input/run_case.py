@@ -19,6 +19,9 @@ Headers common to all kinds:
                     checkpoint path is always required for .toml and .ckpt cases
   # setup: out_has_checkpoint   (.args) {out} already holds a checkpoint 0000.h5
   # setup: out_is_file          (.args) {out} is a plain file
+  # within_s: SECONDS           (.args) the program answers within that wall time
+  # max_rss_mb: MB              (.args) its peak resident size stays below that (it
+                                refused before allocating what it was asked for)
 Every case checks: exit code exactly 2 (no crash: no signal, no code >= 128), stderr is
 exactly one line, and no checkpoint NNNN.h5 appears (or changes) under a final name.
 """
@@ -26,10 +29,12 @@ import argparse
 import hashlib
 import os
 import re
+import resource
 import shlex
 import shutil
 import subprocess
 import sys
+import time
 
 CKPT = re.compile(r"^[0-9]{4,}\.h5$")
 TIMEOUT_S = 20
@@ -284,7 +289,17 @@ def main():
         names = [sub.get(n, n) for n in names]
         prog = pre if h["program"][0] == "crater-pre" else solve
         before_run, before_out = checkpoints(run_dir), checkpoints(out)
+        t0 = time.monotonic()
         rc, _, err = run([prog] + words)
+        wall = time.monotonic() - t0
+        rss_mb = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024.0
+        print("wall %.2f s, peak resident size %.1f MB" % (wall, rss_mb))
+        for limit in h.get("within_s", []):
+            if wall > float(limit):
+                problems.append("answered after %.2f s, more than %s s" % (wall, limit))
+        for limit in h.get("max_rss_mb", []):
+            if rss_mb > float(limit):
+                problems.append("peak resident size %.1f MB, more than %s MB" % (rss_mb, limit))
         r1 = check(name, rc, err, expect, names, before_out, out, problems)
         # crater-solve writes beside its checkpoint by default: nothing new there either.
         for n in checkpoints(run_dir):
