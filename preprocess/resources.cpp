@@ -142,8 +142,8 @@ RunProjection project_run(RunState& s) {
   p.signal_speed = p.cfl * p.h / p.dt;
   p.steps = std::ceil((sc.end_time - s.header.time) / p.dt);
   if (sc.solver.max_steps > 0) p.steps = std::min(p.steps, double(sc.solver.max_steps));
-  p.solvers = int(std::max<std::size_t>(1, mode_solvers(s).size()));
-  p.cell_updates = double(s.grid().cells[0]) * s.grid().cells[1] * p.steps * p.solvers;
+  p.solvers = int(mode_solvers(s).size());
+  p.cell_updates = double(s.grid().cells[0]) * s.grid().cells[1] * p.steps * std::max(1, p.solvers);
   p.cells_per_s = mode.cells_per_s;
   p.figure_source = mode.cells_per_s_source;
   if (p.cells_per_s > 0) p.wall_s = p.cell_updates / p.cells_per_s;
@@ -181,8 +181,9 @@ std::string describe_resources(const MemoryEstimate& m, const MemoryItem& marker
   }
   std::snprintf(line, sizeof line,
                 "  cell updates: largest signal speed %.4g m/s, h = %.4g m, cfl %.3g: dt = %.4g s, %.0f steps to the end time,\n"
-                "    %.4g cell updates (%lld cells x steps x %d solver%s)\n",
-                p.signal_speed, p.h, p.cfl, p.dt, p.steps, p.cell_updates, m.cells, p.solvers, p.solvers == 1 ? "" : "s");
+                "    %.4g cell updates (%lld cells x steps%s)\n",
+                p.signal_speed, p.h, p.cfl, p.dt, p.steps, p.cell_updates, m.cells,
+                p.solvers > 0 ? (" x " + std::to_string(p.solvers) + (p.solvers == 1 ? " solver" : " solvers")).c_str() : "");
   o << line;
   if (p.wall_s > 0) {
     std::snprintf(line, sizeof line, "    wall time about %.3g s on 1 thread at %.3g cells/s (measured: %s)\n", p.wall_s,

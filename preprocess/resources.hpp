@@ -47,8 +47,8 @@ struct RunProjection {
   double signal_speed = 0;  // cfl h / dt: the largest signal speed the step allows for
   double h = 0, cfl = 0;
   double steps = 0;
-  double cell_updates = 0;  // interior cells x steps x solvers
-  int solvers = 0;
+  double cell_updates = 0;  // interior cells x steps x solvers (at least one)
+  int solvers = 0;          // the mode's CE/SE solvers (none in kinematic scenes)
   double cells_per_s = 0;   // the mode's figure (solve/modes.cpp), 1 thread
   std::string figure_source;
   double wall_s = 0;        // on 1 thread; 0 where the mode has no figure
