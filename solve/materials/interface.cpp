@@ -26,7 +26,7 @@ class RegistryInterface final : public InterfacePhysics {
  public:
   RegistryInterface(const MaterialModels& m, std::shared_ptr<const Physics> physics)
       : physics_(std::move(physics)), L_(m.layout), G_(m.constants.G), rho0_(m.density),
-        T0_(m.constants.reference_T), damage_(m.damage_model),
+        T0_(m.constants.reference_T), damage_(m.damage_model), voids_(m.void_model),
         nw_(int(physics_->primitive_names().size())) {}
 
   const Physics& physics() const override { return *physics_; }
@@ -38,7 +38,8 @@ class RegistryInterface final : public InterfacePhysics {
     f.u = u * nx + v * ny;
     f.ut = -u * ny + v * nx;
     double snn = 0, stt = 0, snt = 0;
-    if (L_.sxx >= 0) rotate_in(nx, ny, w[L_.sxx], w[L_.syy], w[L_.sxy], snn, stt, snt);
+    const double a = matrix_fraction(w);
+    if (L_.sxx >= 0) rotate_in(nx, ny, a * w[L_.sxx], a * w[L_.syy], a * w[L_.sxy], snn, stt, snt);
     f.sigma = -p + snn;
     f.tau = snt;
     // c_L from the physics' signal speed at rest.
@@ -63,8 +64,10 @@ class RegistryInterface final : public InterfacePhysics {
     wg[2] = un * ny + ut * nx;
     double snn = 0, stt = 0, snt = 0;
     if (L_.sxx >= 0) {
-      rotate_in(nx, ny, wa[L_.sxx], wa[L_.syy], wa[L_.sxy], snn, stt, snt);
+      const double a = matrix_fraction(wa);  // the ghost keeps xi
+      rotate_in(nx, ny, a * wa[L_.sxx], a * wa[L_.syy], a * wa[L_.sxy], snn, stt, snt);
       rotate_out(nx, ny, snn, stt, tau, wg[L_.sxx], wg[L_.syy], wg[L_.sxy]);
+      if (L_.xi >= 0) wg[L_.sxx] /= a, wg[L_.syy] /= a, wg[L_.sxy] /= a;
     }
     const double p_g = snn - sigma;
     wg[0] = hugoniot_density(wa, snn, p_g);
@@ -75,8 +78,10 @@ class RegistryInterface final : public InterfacePhysics {
     for (int c = 0; c < nw_; ++c) wg[c] = wi[c];
     double snn = 0, stt = 0, snt = 0;
     if (L_.sxx >= 0) {
-      rotate_in(nx, ny, wi[L_.sxx], wi[L_.syy], wi[L_.sxy], snn, stt, snt);
+      const double a = matrix_fraction(wi);
+      rotate_in(nx, ny, a * wi[L_.sxx], a * wi[L_.syy], a * wi[L_.sxy], snn, stt, snt);
       rotate_out(nx, ny, snn, stt, -snt, wg[L_.sxx], wg[L_.syy], wg[L_.sxy]);
+      if (L_.xi >= 0) wg[L_.sxx] /= a, wg[L_.syy] /= a, wg[L_.sxy] /= a;
     }
     const double p_g = 2.0 * snn - wi[3];  // sigma_nn(ghost) = -sigma_nn(image)
     wg[0] = hugoniot_density(wi, snn, p_g);
@@ -89,6 +94,12 @@ class RegistryInterface final : public InterfacePhysics {
     w[1] = u;
     w[2] = v;
     if (L_.T >= 0) w[L_.T] = T;
+    if (L_.xi >= 0 && voids_) {
+      // The material's density is the matrix's: a body at rest holds the initial porosity
+      // xi0 in a matrix at its reference density, so its density is (1 - xi0) rho0.
+      w[L_.xi] = voids_->initial();
+      w[0] = (1.0 - voids_->initial()) * rho0_;
+    }
   }
 
   double shear_modulus(const double*) const override { return L_.sxx >= 0 ? G_ : 0.0; }
@@ -99,7 +110,11 @@ class RegistryInterface final : public InterfacePhysics {
     return (sxx * sxx + syy * syy + stt * stt + 2 * sxy * sxy) / (4 * G_);
   }
 
-  bool failed(const double* w) const override { return damage_ && L_.D >= 0 && w[L_.D] >= damage_->critical(); }
+  // D at its critical value, or xi at the critical porosity.
+  bool failed(const double* w) const override {
+    return (damage_ && L_.D >= 0 && w[L_.D] >= damage_->critical()) ||
+           (voids_ && L_.xi >= 0 && w[L_.xi] >= voids_->critical());
+  }
 
  private:
   // Density at pressure p_g on the Rankine-Hugoniot curve through the state wa (normal
@@ -137,7 +152,12 @@ class RegistryInterface final : public InterfacePhysics {
   std::shared_ptr<const Physics> physics_;
   Layout L_;
   double G_, rho0_, T0_;
+  // 1 - xi, the share of the element's stress the matrix deviator carries (1 without
+  // porosity): sigma = (1 - xi) sigma_s (void_growth.hpp).
+  double matrix_fraction(const double* w) const { return L_.xi >= 0 ? 1.0 - w[L_.xi] : 1.0; }
+
   std::shared_ptr<const Damage> damage_;
+  std::shared_ptr<const VoidGrowth> voids_;
   int nw_;
 };
 

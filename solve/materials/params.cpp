@@ -39,6 +39,14 @@ std::string Params::text_or(const std::string& key, const std::string& fallback)
   return n->as_string()->get();
 }
 
+bool Params::flag_or(const std::string& key, bool fallback) {
+  known_.insert(key);
+  const toml::node* n = t_ ? t_->get(key) : nullptr;
+  if (!n) return fallback;
+  if (!n->is_boolean()) fail(key, "expected true or false");
+  return n->as_boolean()->get();
+}
+
 void Params::finish() const {
   if (!t_) return;
   const std::vector<std::string> known(known_.begin(), known_.end());

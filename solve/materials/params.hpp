@@ -23,6 +23,7 @@ class Params {
   double get(const std::string& key, const Dimension& d);
   double get_or(const std::string& key, const Dimension& d, double fallback);
   std::string text_or(const std::string& key, const std::string& fallback);
+  bool flag_or(const std::string& key, bool fallback);
   // Marks a key as known without reading it (e.g. "description").
   void allow(const std::string& key) { known_.insert(key); }
   // Declares the model's keys and checks the table against them first, so that a

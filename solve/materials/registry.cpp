@@ -36,8 +36,9 @@ using StrengthFactory =
 template <class Eos>
 std::shared_ptr<const Physics> build(const Eos& e, const MaterialModels& m) {
   std::string name = m.name + "/" + Eos::kName + "/" + m.strength;
-  if (m.damage_model) name += "/" + m.damage;
-  return std::make_shared<Solid<Eos>>(e, m.layout, m.constants, m.yield, name, m.damage_model);
+  if (m.damage_model || m.void_model) name += "/" + m.damage;
+  return std::make_shared<Solid<Eos>>(e, m.layout, m.constants, m.yield, name, m.damage_model,
+                                      m.void_model);
 }
 
 void positive(Params& p, const std::string& key, double v) {
@@ -151,8 +152,34 @@ const std::map<std::string, StrengthFactory>& strength_registry() {
   return r;
 }
 
-// Void growth (the Al 1100 spall model) is a later issue; its name is accepted.
-constexpr const char* kVoidGrowth = "void_growth";
+// Void growth (damage/void_growth.hpp). Off unless enabled = true: the library's al1100
+// names it, and scenes that do not ask for it keep the dense solid they always ran.
+// A, B, n are the matrix's Johnson-Cook hardening (paper eq. A10), read from the strength.
+std::shared_ptr<const VoidGrowth> void_growth(Params& d, Params& st, const std::string& strength) {
+  d.keys({"model", "enabled", "viscosity", "phi", "critical_porosity", "initial_porosity",
+          "hardening_modulus"});
+  const bool enabled = d.flag_or("enabled", false);
+  VoidGrowthParams v;
+  v.eta = d.get("viscosity", dim::viscosity);
+  v.phi = d.get_or("phi", dim::none, 0.0);
+  v.critical = d.get("critical_porosity", dim::none);
+  v.xi0 = d.get_or("initial_porosity", dim::none, VoidGrowthParams{}.xi0);
+  v.h = d.get_or("hardening_modulus", dim::pressure, 0.0);
+  positive(d, "viscosity", v.eta);
+  if (!(v.critical > 0.0 && v.critical < 1.0))
+    d.fail("critical_porosity", "must lie in (0, 1) (got " + std::to_string(v.critical) + ")");
+  if (!(v.xi0 > 0.0 && v.xi0 < v.critical))
+    d.fail("initial_porosity", "must lie in (0, critical_porosity) (got " + std::to_string(v.xi0) + ")");
+  if (v.h < 0.0) d.fail("hardening_modulus", "must not be negative");
+  if (!enabled) return nullptr;
+  if (strength != JohnsonCook::kLogName && strength != JohnsonCook::kPowerName)
+    d.fail("model", "'void_growth' reads the matrix's Johnson-Cook A, B, n: the strength model "
+                    "must be johnson_cook or johnson_cook_power (got '" + strength + "')");
+  v.A = st.get("A", dim::pressure);
+  v.B = st.get("B", dim::pressure);
+  v.n = st.get("n", dim::none);
+  return std::make_shared<VoidGrowth>(v);
+}
 
 // A damage factory reads its table; material holds melt_temperature, strength the
 // Johnson-Cook reference rate and temperature that a damage calibration shares.
@@ -220,7 +247,11 @@ const toml::table* sub(const toml::table& t, const std::string& key, const std::
 
 std::vector<std::string> eos_model_names() { return keys(eos_registry()); }
 std::vector<std::string> strength_model_names() { return keys(strength_registry()); }
-std::vector<std::string> damage_model_names() { return keys(damage_registry()); }
+std::vector<std::string> damage_model_names() {
+  std::vector<std::string> v = keys(damage_registry());
+  v.push_back(VoidGrowth::kName);
+  return v;
+}
 
 MaterialModels parse_material_models(const std::string& name, const std::string& text,
                                      const PhysicsRequest& req) {
@@ -268,9 +299,12 @@ MaterialModels parse_material_models(const std::string& name, const std::string&
         dp.fail("model", "'" + m.damage + "' accumulates plastic strain: the material needs a strength model");
       m.damage_model = df->second(dp, mat, st);
       dp.finish();
-    } else if (m.damage != kVoidGrowth) {
-      // Void growth (al1100) stays a named, unmodelled damage (a later issue): the scene
-      // runs without porosity, and the name is kept for reports.
+    } else if (m.damage == VoidGrowth::kName) {
+      m.void_model = void_growth(dp, st, m.strength);
+      if (m.void_model && !m.yield)
+        dp.fail("model", "'void_growth' grows voids in a plastic matrix: the material needs a strength model");
+      dp.finish();
+    } else {
       dp.fail("model", "unknown damage model '" + m.damage + "'" +
                            did_you_mean(m.damage, damage_model_names()));
     }
@@ -284,6 +318,7 @@ MaterialModels parse_material_models(const std::string& name, const std::string&
     m.layout.temperature = req.temperature || m.yield->uses_temperature() ||
                            (m.damage_model && m.damage_model->uses_temperature());
     m.layout.damage = bool(m.damage_model);
+    m.layout.porosity = bool(m.void_model);
   }
   if (m.layout.temperature) {
     m.constants.specific_heat = mat.get("specific_heat", dim::specific_heat);

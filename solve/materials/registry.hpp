@@ -4,17 +4,21 @@
 //   [eos]      model = mie_gruneisen | polynomial | ideal_gas
 //   [strength] model = none | perfectly_plastic | linear_hardening | johnson_cook |
 //                      johnson_cook_power
-//   [damage]   model = cumulative  (void_growth: named, not modelled yet, no field)
+//   [damage]   model = cumulative | void_growth
+//              (void_growth, damage/void_growth.hpp, is modelled only with enabled = true:
+//              off, the name is kept for reports and the material runs dense, as before)
 // Each name is found in a registry (name -> factory); the factory reads and checks its own
 // parameters. The state layout follows from what the models read: no strength -> a fluid
 // of 4 components; strength -> + the deviator; eps_p, T only where the yield stress
-// depends on them (or, for T, where the damage model reads it); D only with a damage model.
+// depends on them (or, for T, where the damage model reads it); D only with a damage model,
+// xi only with void growth enabled.
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "core/scene.hpp"
 #include "solve/materials/damage/damage.hpp"
+#include "solve/materials/damage/void_growth.hpp"
 #include "solve/materials/solid.hpp"
 #include "solve/materials/strength/strength.hpp"
 #include "solve/physics/physics.hpp"
@@ -34,7 +38,8 @@ struct MaterialModels {
   std::string eos;                        // registry name
   std::string eos_text;                   // its TOML table, read by make_physics
   std::string damage;                     // named damage model or ""
-  std::shared_ptr<const Damage> damage_model;  // null where not modelled (void_growth)
+  std::shared_ptr<const Damage> damage_model;  // cumulative damage, or null
+  std::shared_ptr<const VoidGrowth> void_model;  // enabled void growth, or null
   std::string strength = "none";
   std::shared_ptr<const Strength> yield;  // null for "none"
   SolidConstants constants;

@@ -32,13 +32,26 @@
 // (D_C/p_f) eps_p' of S_D, DESIGN.md section 3) are not in source(): they exist only where
 // the radial return finds plastic flow, so correct() adds them after each half step with
 // the return's increment d eps_p (an operator split, first order in time like the return).
+//
+// Porosity (Layout::porosity, the void growth model of damage/void_growth.hpp): the matrix
+// carries the stress, sigma = (1 - xi) sigma_s (paper eqs. A1-A3). The stored deviator is the
+// matrix's (its hypoelastic law and radial return are the dense solid's, the yield stress
+// being the matrix's), and the pressure is the matrix EOS at the matrix state: the voids
+// carry no mass, so rho_s = rho / (1 - xi) and eps_s = eps / (1 - xi) (same specific energy),
+// p = (1 - xi) p_eos(rho_s, eps_s). The paper states only A3 (sigma_s = alpha sigma, mean
+// stress) and "the MG EOS" for the target; applying the one factor to the whole tensor and
+// evaluating the EOS at the matrix density is our reading (the P-alpha form of its ref. [10]).
+// The fluxes and the geometric sources use the porous stress; the Jacobian products carry
+// its xi derivative. The void growth itself is, like the plastic terms, added in correct().
 #include <cmath>
 #include <cstdio>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "solve/materials/damage/damage.hpp"
+#include "solve/materials/damage/void_growth.hpp"
 #include "solve/materials/eos/eos_state.hpp"
 #include "solve/materials/layout.hpp"
 #include "solve/materials/radial_return.hpp"
@@ -64,30 +77,39 @@ struct SolidConstants {
 template <class Eos>
 class Solid final : public Physics {
  public:
-  // damage (optional) accumulates D where the layout carries it (Layout::damage).
+  // damage (optional) accumulates D where the layout carries it (Layout::damage); voids
+  // (optional) grow xi where the layout carries it (Layout::porosity).
   Solid(const Eos& eos, Layout layout, const SolidConstants& k,
         std::shared_ptr<const Strength> strength, std::string name,
-        std::shared_ptr<const Damage> damage = nullptr)
+        std::shared_ptr<const Damage> damage = nullptr,
+        std::shared_ptr<const VoidGrowth> voids = nullptr)
       : eos_(eos), L_(layout.finish()), k_(k), strength_(std::move(strength)),
-        damage_(std::move(damage)), name_(std::move(name)) {
+        damage_(std::move(damage)), voids_(std::move(voids)), name_(std::move(name)) {
     if (!L_.stress) strength_.reset();
     if (!strength_ || L_.D < 0) damage_.reset();
+    if (!strength_ || L_.xi < 0) voids_.reset();
   }
   const Eos& eos() const { return eos_; }
   const Layout& layout() const { return L_; }
   const SolidConstants& constants() const { return k_; }
   const Strength* strength() const { return strength_.get(); }
   const Damage* damage() const { return damage_.get(); }
+  const VoidGrowth* voids() const { return voids_.get(); }
   // The failure flag: D has reached the critical damage (D is capped there, the paper's
-  // range 0 <= D <= D_C). Nothing else happens to a failed point yet (crack growth is a
-  // later issue); its yield stress keeps the (1 - beta D_C) factor.
+  // range 0 <= D <= D_C), or xi the critical porosity (capped there likewise). Nothing else
+  // happens to a failed point yet (crack growth is a later stage); its yield stress keeps
+  // the (1 - beta D_C) factor.
   bool failed(const double* U) const {
-    return damage_ && U[L_.D] >= damage_->critical();
+    return (damage_ && U[L_.D] >= damage_->critical()) ||
+           (voids_ && U[L_.xi] >= voids_->critical());
   }
   void set_return_derivatives(ReturnDerivatives m) { k_.derivatives = m; }
 
+  // p and s.. are the stress acting on the element ((1 - xi) times the matrix's where the
+  // layout carries porosity); p_xi = dp/dxi at fixed rho, eps (porous only, else 0).
   struct Local {
     double rho, ir, u, v, p, p_rho, p_eps, c2, sxx, syy, sxy;
+    double p_xi = 0.0, a = 1.0;  // a = 1 - xi
   };
   Local local(const double* U) const {
     Local l;
@@ -96,6 +118,7 @@ class Solid final : public Physics {
     l.u = U[1] * l.ir;
     l.v = U[2] * l.ir;
     const double eps = U[3] - 0.5 * (U[1] * l.u + U[2] * l.v);
+    if (L_.xi >= 0) return local_porous(U, eps, l);
     const EosValue e = eos_.eval(l.rho, eps);
     l.p = e.p;
     l.p_rho = e.p_rho;
@@ -107,6 +130,40 @@ class Solid final : public Physics {
       l.sxx = l.syy = l.sxy = 0.0;
     }
     return l;
+  }
+  // p = a p_eos(rho / a, eps / a), a = 1 - xi: dp/drho and dp/deps are the matrix EOS's,
+  // dp/dxi = -p_s + (p_rho rho + p_eps eps) / a; the sound speed is the matrix's
+  // (c_s^2 = p_rho + p_eps (eps_s + p_s) / rho_s, the same expression in porous terms).
+  Local local_porous(const double* U, double eps, Local& l) const {
+    const double a = 1.0 - U[L_.xi];
+    const EosValue e = eos_.eval(l.rho / a, eps / a);
+    l.a = a;
+    l.p = a * e.p;
+    l.p_rho = e.p_rho;
+    l.p_eps = e.p_eps;
+    l.p_xi = -e.p + (e.p_rho * l.rho + e.p_eps * eps) / a;
+    l.c2 = e.p_rho + e.p_eps * (eps + l.p) * l.ir;
+    l.sxx = a * U[L_.sxx], l.syy = a * U[L_.syy], l.sxy = a * U[L_.sxy];
+    return l;
+  }
+  // Differentials of the acting pressure and deviator along d (a conserved-variable
+  // differential), porous terms included.
+  double pressure_diff(const Local& l, const double* d, double deps) const {
+    const double dp = l.p_rho * d[0] + l.p_eps * deps;
+    return L_.xi >= 0 ? dp + l.p_xi * d[L_.xi] : dp;
+  }
+  void stress_diff(const Local& l, const double* U, const double* d, double& dsxx,
+                   double& dsyy, double& dsxy) const {
+    if (!L_.stress) {
+      dsxx = dsyy = dsxy = 0.0;
+    } else if (L_.xi < 0) {
+      dsxx = d[L_.sxx], dsyy = d[L_.syy], dsxy = d[L_.sxy];
+    } else {
+      const double dxi = d[L_.xi];
+      dsxx = l.a * d[L_.sxx] - U[L_.sxx] * dxi;
+      dsyy = l.a * d[L_.syy] - U[L_.syy] * dxi;
+      dsxy = l.a * d[L_.sxy] - U[L_.sxy] * dxi;
+    }
   }
   double pressure(const double* U) const { return local(U).p; }
 
@@ -134,9 +191,9 @@ class Solid final : public Physics {
   void jac(const Local& l, const double* U, int axis, const double* d, double* out) const {
     const double du = (d[1] - l.u * d[0]) * l.ir, dv = (d[2] - l.v * d[0]) * l.ir;
     const double deps = d[3] - l.u * d[1] - l.v * d[2] + 0.5 * (l.u * l.u + l.v * l.v) * d[0];
-    const double dp = l.p_rho * d[0] + l.p_eps * deps;
-    double dsxx = 0, dsyy = 0, dsxy = 0;
-    if (L_.stress) dsxx = d[L_.sxx], dsyy = d[L_.syy], dsxy = d[L_.sxy];
+    const double dp = pressure_diff(l, d, deps);
+    double dsxx, dsyy, dsxy;
+    stress_diff(l, U, d, dsxx, dsyy, dsxy);
     if (axis == 0) {
       out[0] = d[1];
       out[1] = l.u * d[1] + U[1] * du + dp - dsxx;
@@ -182,19 +239,21 @@ class Solid final : public Physics {
       hoop = ux;
       const double deps = Ux[3] - l.u * Ux[1] - l.v * Ux[2] +
                           0.5 * (l.u * l.u + l.v * l.v) * Ux[0];
-      const double dp = l.p_rho * Ux[0] + l.p_eps * deps;
-      double dsxx = 0, dsyy = 0, dsxy = 0;
-      if (L_.stress) dsxx = Ux[L_.sxx], dsyy = Ux[L_.syy], dsxy = Ux[L_.sxy];
+      const double dp = pressure_diff(l, Ux, deps);
+      double dsxx, dsyy, dsxy;
+      stress_diff(l, U, Ux, dsxx, dsyy, dsxy);
       S[0] = -Ux[1];
       S[1] = -(Ux[1] * l.u + U[1] * ux) + 2.0 * dsxx + dsyy;  // d(s_tt - s_rr) = -2 dsrr - dszz
       S[2] = -(Ux[1] * l.v + U[1] * vx - dsxy);
       S[3] = -(ux * (U[3] + l.p - l.sxx) + l.u * (Ux[3] + dp - dsxx) - vx * l.sxy - l.v * dsxy);
     }
     if (L_.stress) {
+      // The stored (matrix) deviator's law: U's values, not the acting l.s.. of a porous solid.
       const double om = 0.5 * (uy - vx), g2 = 2.0 * k_.G;
-      S[L_.sxx] = l.sxx * d + 2.0 * om * l.sxy;
-      S[L_.syy] = l.syy * d - 2.0 * om * l.sxy;
-      S[L_.sxy] = l.sxy * d + om * (l.syy - l.sxx);
+      const double mxx = U[L_.sxx], myy = U[L_.syy], mxy = U[L_.sxy];
+      S[L_.sxx] = mxx * d + 2.0 * om * mxy;
+      S[L_.syy] = myy * d - 2.0 * om * mxy;
+      S[L_.sxy] = mxy * d + om * (myy - mxx);
       if (k_.elastic_flux) {
         S[L_.sxx] -= (g2 / 3.0) * hoop;
         S[L_.syy] -= (g2 / 3.0) * hoop;
@@ -207,7 +266,8 @@ class Solid final : public Physics {
     }
     for (int c = L_.first_scalar; c < L_.n; ++c) S[c] = U[c] * d;
   }
-  // Longitudinal wave speed c_L^2 = c_b^2 + 4G/(3 rho) with strength, c_b without.
+  // Longitudinal wave speed c_L^2 = c_b^2 + 4G/(3 rho) with strength, c_b without (for a
+  // porous solid an upper bound: its acting shear modulus is (1 - xi) G).
   double wave_speed(const Local& l) const {
     const double c2 = l.c2 + (L_.stress ? 4.0 * k_.G / (3.0 * l.rho) : 0.0);
     return std::sqrt(c2 > 0.0 ? c2 : 0.0);
@@ -216,6 +276,10 @@ class Solid final : public Physics {
     for (int c = 0; c < L_.n; ++c)
       if (!std::isfinite(U[c])) return false;
     if (!(l.rho > 0.0) || !std::isfinite(l.p)) return false;
+    if (L_.xi >= 0) {
+      if (!(U[L_.xi] >= 0.0 && U[L_.xi] < 1.0)) return false;
+      return eos_.admissible(l.rho / l.a, EosValue{l.p / l.a, l.p_rho, l.p_eps}, l.c2);
+    }
     return eos_.admissible(l.rho, EosValue{l.p, l.p_rho, l.p_eps}, l.c2);
   }
 
@@ -228,7 +292,12 @@ class Solid final : public Physics {
     U[0] = w[0];
     U[1] = w[0] * w[1];
     U[2] = w[0] * w[2];
-    U[3] = eos_.eps_from_p(w[0], w[3]) + 0.5 * w[0] * (w[1] * w[1] + w[2] * w[2]);
+    if (L_.xi >= 0) {  // p = a p_eos(rho / a, eps / a)
+      const double a = 1.0 - w[L_.xi];
+      U[3] = a * eos_.eps_from_p(w[0] / a, w[3] / a) + 0.5 * w[0] * (w[1] * w[1] + w[2] * w[2]);
+    } else {
+      U[3] = eos_.eps_from_p(w[0], w[3]) + 0.5 * w[0] * (w[1] * w[1] + w[2] * w[2]);
+    }
     for (int c = 4; c < L_.n; ++c) U[c] = w[c];
   }
   void to_primitive(const double* U, double* w) const override {
@@ -308,7 +377,9 @@ class Solid final : public Physics {
         return buf;
       }
     const Local l = local(U);
-    if (!(l.rho > 0.0)) std::snprintf(buf, sizeof buf, "density = %.6g kg/m^3", l.rho);
+    if (L_.xi >= 0 && !(U[L_.xi] >= 0.0 && U[L_.xi] < 1.0))
+      std::snprintf(buf, sizeof buf, "porosity xi = %.6g outside [0, 1)", U[L_.xi]);
+    else if (!(l.rho > 0.0)) std::snprintf(buf, sizeof buf, "density = %.6g kg/m^3", l.rho);
     else if (!std::isfinite(l.p)) std::snprintf(buf, sizeof buf, "pressure is not finite");
     else if (!(l.c2 > 0.0))
       std::snprintf(buf, sizeof buf, "bulk sound speed squared = %.6g m^2/s^2", l.c2);
@@ -365,7 +436,30 @@ class Solid final : public Physics {
       if (L_.T >= 0 && k_.specific_heat > 0.0)
         U[L_.T][k] += k_.heat_fraction * r.yield * r.dep / (U[0][k] * k_.specific_heat);
     }
+    if (voids_) grow_voids(n, U, dt);
   }
+
+  // The void growth of eq. 13 over a half step dt at each point, at fixed rho and eps (mass
+  // and energy stay; the growth lowers the matrix's tension through p = a p_eos(rho/a, eps/a)).
+  // The mean stress sigma = -p is re-evaluated as xi grows, with |d sigma/d xi| = |p_xi|:
+  // the relaxation is stiff (its time falls to ~1e-9 s), which VoidGrowth::advance resolves.
+  void grow_voids(int n, double* const* U, double dt) const {
+    if (!(dt > 0.0)) return;
+    for (int k = 0; k < n; ++k) {
+      double Uk[kMaxComponents] = {};
+      for (int q = 0; q < L_.n; ++q) Uk[q] = U[q][k];
+      const double xi = Uk[L_.xi];
+      auto sigma = [&](double x) {
+        Uk[L_.xi] = x;
+        const Local l = local(Uk);
+        return std::pair<double, double>(-l.p, std::fabs(l.p_xi));
+      };
+      // Cheap exit where the point is not in tension beyond the threshold.
+      if (!(voids_->rate(xi, sigma(xi).first) > 0.0)) continue;
+      U[L_.xi][k] = voids_->advance(xi, dt, sigma);
+    }
+  }
+
 
  private:
   Eos eos_;
@@ -373,6 +467,7 @@ class Solid final : public Physics {
   SolidConstants k_;
   std::shared_ptr<const Strength> strength_;
   std::shared_ptr<const Damage> damage_;
+  std::shared_ptr<const VoidGrowth> voids_;
   std::string name_;
 };
 

@@ -165,7 +165,7 @@ TEST(Damage, RegistryCarriesDOnlyWhereAMaterialHasIt) {
   ASSERT_TRUE(c);
   EXPECT_EQ(c->params().rate0, 5e-4);  // shared with the Johnson-Cook power form
   EXPECT_EQ(c->critical(), 0.3);
-  // Void growth (al1100) is named but not modelled: no D, no xi.
+  // Void growth (al1100) is named but off by default (enabled = false): no D, no xi.
   const auto a = parse_material_models("a", library_material_text("al1100"));
   EXPECT_EQ(a.damage, "void_growth");
   EXPECT_FALSE(a.damage_model);
