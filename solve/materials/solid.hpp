@@ -454,9 +454,7 @@ class Solid final : public Physics {
         const Local l = local(Uk);
         return std::pair<double, double>(-l.p, std::fabs(l.p_xi));
       };
-      // Cheap exit where the point is not in tension beyond the threshold.
-      if (!(voids_->rate(xi, sigma(xi).first) > 0.0)) continue;
-      U[L_.xi][k] = voids_->advance(xi, dt, sigma);
+      U[L_.xi][k] = voids_->advance(xi, dt, sigma);  // xi itself where nothing grows
     }
   }
 

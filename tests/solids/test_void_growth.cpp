@@ -193,7 +193,7 @@ TEST(VoidGrowth, ConstantTensionGrowsAsTheOde) {
     (vg.threshold(mid) < 1.2e9 ? lo : hi) = mid;
   }
   std::printf("below the peak: settles at %.8g, root %.8g\n", xs, lo);
-  EXPECT_NEAR(xs, lo, 1e-9 * lo);
+  EXPECT_NEAR(xs, lo, 1e-8 * lo);
 }
 
 // Through the registry: xi only with enabled = true; the library default is off (the dense
@@ -300,4 +300,46 @@ TEST(VoidGrowth, BadInputNamesTheKey) {
   EXPECT_NE(vg_error(ok + "enabled = true\n", "[strength]\nmodel = 'perfectly_plastic'\nyield_stress = 1e8\n")
                 .find("materials.m.damage.model"),
             std::string::npos);
+}
+
+// The porous solid's fluxes carry (1 - xi) times the matrix stress; their Jacobian products
+// (jac) must include the xi derivatives of p and of the acting deviator: central
+// differences of flux() along a differential that moves every component, xi included.
+// Also the primitive round trip through p = (1 - xi) p_eos(rho/(1 - xi), eps/(1 - xi)).
+TEST(VoidGrowth, PorousFluxJacobianMatchesDifferences) {
+  std::string text = library_material_text("al1100");
+  text.replace(text.find("enabled = false"), 15, "enabled = true");
+  const auto m = parse_material_models("a", text);
+  auto phys = make_physics(m);
+  const auto* solid = dynamic_cast<const Solid<MieGruneisen>*>(phys.get());
+  ASSERT_TRUE(solid);
+  const Layout& L = m.layout;
+  const int n = L.n;
+  std::vector<double> w(static_cast<std::size_t>(n), 0.0), U(w), back(w);
+  w[0] = 2700.0, w[1] = 120.0, w[2] = -80.0, w[3] = -0.6e9;
+  w[std::size_t(L.sxx)] = 40e6, w[std::size_t(L.syy)] = -25e6, w[std::size_t(L.sxy)] = 15e6;
+  w[std::size_t(L.ep)] = 0.05, w[std::size_t(L.T)] = 320.0, w[std::size_t(L.xi)] = 0.12;
+  solid->to_conserved(w.data(), U.data());
+  solid->to_primitive(U.data(), back.data());
+  for (int c = 0; c < n; ++c) EXPECT_NEAR(back[std::size_t(c)], w[std::size_t(c)], 1e-9 * std::fabs(w[std::size_t(c)]) + 1e-6) << c;
+  std::vector<double> d(static_cast<std::size_t>(n));
+  for (int c = 0; c < n; ++c) d[std::size_t(c)] = (0.3 + 0.1 * c) * (std::fabs(U[std::size_t(c)]) + 1.0) * (c % 2 ? -1 : 1);
+  d[std::size_t(L.xi)] = 0.05;
+  double worst = 0.0;
+  for (int axis = 0; axis < 2; ++axis) {
+    double out[kMaxComponents], Fp[kMaxComponents], Gp[kMaxComponents], Fm[kMaxComponents], Gm[kMaxComponents];
+    solid->jac(solid->local(U.data()), U.data(), axis, d.data(), out);
+    const double e = 1e-5;
+    std::vector<double> Up(U), Um(U);
+    for (int c = 0; c < n; ++c) Up[std::size_t(c)] += e * d[std::size_t(c)], Um[std::size_t(c)] -= e * d[std::size_t(c)];
+    solid->flux(solid->local(Up.data()), Up.data(), Fp, Gp);
+    solid->flux(solid->local(Um.data()), Um.data(), Fm, Gm);
+    for (int c = 0; c < n; ++c) {
+      const double fd = ((axis == 0 ? Fp[c] : Gp[c]) - (axis == 0 ? Fm[c] : Gm[c])) / (2 * e);
+      const double scale = std::fabs(fd) + std::fabs(out[c]) + 1e3;
+      EXPECT_NEAR(out[c], fd, 1e-6 * scale) << "axis " << axis << " component " << c;
+      worst = std::max(worst, std::fabs(out[c] - fd) / scale);
+    }
+  }
+  std::printf("porous flux Jacobian: largest relative difference %.3g\n", worst);
 }

@@ -8,7 +8,7 @@ namespace crater::materials {
 namespace {
 
 constexpr int kNodes = 32;        // Gauss-Legendre nodes per panel
-constexpr double kPanelT = 2.0;   // longest panel in t = -ln(1 - x)
+constexpr double kPanelT = 8.0;   // longest panel in t = -ln(1 - x)
 
 // Gauss-Legendre nodes and weights on [-1, 1] (Newton on the Legendre recurrence).
 void gauss_legendre(int N, std::vector<double>& x, std::vector<double>& w) {
@@ -42,6 +42,9 @@ VoidGrowth::VoidGrowth(const VoidGrowthParams& p) : p_(p) { gauss_legendre(kNode
 // singularity by a change of variable, which leaves smooth integrands for Gauss-Legendre:
 //   below 1/2, u = x^n:          (1/n) int (1 - u^(1/n))^(-2n/3) du,
 //   above 1/2, t = -ln(1 - x):   int x^(n-1) e^(-(1 - 2n/3) t) dt, in panels of kPanelT.
+// 32 nodes per panel: 6.7e-10 relative to the incomplete beta function at worst (24 gave
+// 2.7e-9, 64 1.9e-11; the u^(1/n) branch at u = 0 limits the lower part); one P costs
+// 64-96 pow/exp, which is most of the model's cost where points are in tension.
 double VoidGrowth::P(double xi) const {
   const double xi0 = p_.xi0, n = p_.n;
   if (!(xi > xi0)) return 0.0;

@@ -26,17 +26,24 @@
 // quadrature below against that closed form).
 //
 // Choices where the paper is silent (documented):
-//   * xi0, the initial porosity, is not given: material key initial_porosity, default 1e-4
-//     (sigma_g(xi0) = 1.06 GPa for Al 1100, the order of its measured spall strength).
+//   * xi0, the initial porosity, is not given: material key initial_porosity, default 1e-4.
+//     For Al 1100 sigma_g(xi0) = 1.06 GPa; sigma_g then rises steeply (the matrix hardens
+//     around the void: P varies as (xi - xi0)^n), peaks at 1.24 GPa near 1.8 xi0 and falls.
+//     A tension below the peak grows xi only to the root of sigma_g(xi) = sigma; above it
+//     the growth runs away to xi_c: the peak is the model's spall threshold, the order of
+//     Al 1100's measured spall strength. xi0 = 1e-5, 1e-3 give peaks of 1.52, 0.96 GPa.
 //   * h is not given: key hardening_modulus, default 0 (no Bauschinger term).
 //   * The model is growth only: below sigma_g (compression included) the growth term is 0,
 //     and xi changes only by the advection of eq. 18 (the "xi (du/dr + dv/dz)" part, the
-//     solid's material-scalar transport); xi is kept >= xi0, where sigma_g and F are defined.
+//     solid's material-scalar transport). sigma_g and F are defined for xi >= xi0: a point
+//     whose (advected) xi lies below xi0 grows from xi0.
 //   * xi is capped at the critical porosity xi_c, where the point is failed (as D is capped
 //     at D_C); the crack growth that consumes the flag is a later stage.
 #include <algorithm>
 #include <cmath>
 #include <vector>
+
+#include "core/roots.hpp"
 
 namespace crater::materials {
 
@@ -89,13 +96,10 @@ class VoidGrowth {
       const double k2 = rate(xp, sigma(xp).first);
       if (!(k2 > 0.0) && xp < p_.critical) {
         // The predictor passed the equilibrium sigma(xi) = sigma_g(xi), which the growth
-        // approaches and never crosses: bisect for it and stay there.
-        double lo = x0, hi = xp;
-        for (int i = 0; i < 60 && hi - lo > 1e-12 * hi; ++i) {
-          const double mid = 0.5 * (lo + hi);
-          (rate(mid, sigma(mid).first) > 0.0 ? lo : hi) = mid;
-        }
-        return lo;
+        // approaches and never crosses: find it (regula falsi) and stay there.
+        auto over = [&](double x) { return sigma(x).first - threshold(x); };
+        return illinois_root(over, x0, xp, s0.first - threshold(x0), over(xp), 1e-9 * xp,
+                             1e-9 * std::fabs(s0.first), 100);
       }
       xi = x0 + 0.5 * h * (k1 + k2);
       t += h;
