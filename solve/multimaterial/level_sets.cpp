@@ -64,12 +64,20 @@ void LevelSets::project(const std::vector<Front>& fronts, std::vector<Material>&
       if (f.body == body_names_[b]) {
         std::vector<double> phi;
         signed_distance(wall_extended(f, grid_, sides_, (grid_.ghost - 0.25) * grid_.hmin()), vg, phi, band_cells_);
-        for (std::size_t p = 0; p < phi.size(); ++p) body_phi_[b][p] = std::min(body_phi_[b][p], phi[p]);
+        std::vector<double>& bp = body_phi_[b];
+#pragma omp parallel for schedule(static)
+        for (std::size_t p = 0; p < phi.size(); ++p) bp[p] = std::min(bp[p], phi[p]);
       }
   for (auto& m : mats) {
-    std::fill(m.phi.begin(), m.phi.end(), 1e30);
-    for (int b : m.bodies)
-      for (std::size_t p = 0; p < m.phi.size(); ++p) m.phi[p] = std::min(m.phi[p], body_phi_[std::size_t(b)][p]);
+    // The union of the material's bodies, vertex by vertex (a parallel loop: each vertex
+    // is its own minimum, whatever the threads).
+    const std::size_t n = m.phi.size();
+#pragma omp parallel for schedule(static)
+    for (std::size_t p = 0; p < n; ++p) {
+      double v = 1e30;
+      for (int b : m.bodies) v = std::min(v, body_phi_[std::size_t(b)][p]);
+      m.phi[p] = v;
+    }
   }
 }
 
