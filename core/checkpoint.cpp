@@ -230,6 +230,35 @@ std::vector<double> read_dataset(const Reader& r, hid_t parent, const std::strin
   return v;
 }
 
+// Reads /series/<path>: the column names (attribute "columns", comma-separated) and the
+// rows x columns values, checking the shape against the names.
+void read_series(const Reader& r, hid_t f, const std::string& path, std::vector<std::string>& columns,
+                 std::vector<double>& rows) {
+  const std::string where = "/series/" + path;
+  if (H5Lexists(f, "series", H5P_DEFAULT) <= 0) r.fail("group /series", "missing");
+  Id sg(H5Gopen2(f, "series", H5P_DEFAULT), H5Gclose);
+  if (!sg.ok()) r.fail_hdf5("group /series");
+  if (H5Lexists(sg, path.c_str(), H5P_DEFAULT) <= 0) r.fail("dataset " + where, "missing");
+  hsize_t dims[2] = {0, 0};
+  {
+    Id ds(H5Dopen2(sg, path.c_str(), H5P_DEFAULT), H5Dclose);
+    if (!ds.ok()) r.fail_hdf5("dataset " + where);
+    const std::string names = read_attr_string(r, ds, "columns");
+    columns.clear();
+    for (std::size_t start = 0;;) {
+      const std::size_t comma = names.find(',', start);
+      columns.push_back(names.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
+      if (comma == std::string::npos) break;
+      start = comma + 1;
+    }
+    Id space(H5Dget_space(ds), H5Sclose);
+    if (H5Sget_simple_extent_ndims(space) != 2) r.fail("dataset " + where, "wrong rank");
+    H5Sget_simple_extent_dims(space, dims, nullptr);
+  }
+  const hsize_t expect[2] = {dims[0], hsize_t(columns.size())};
+  rows = read_dataset(r, sg, "/series", path, 2, expect);
+}
+
 Id open_file(const Reader& r) {
   quiet_hdf5();
   std::error_code ec;
@@ -407,28 +436,14 @@ void read_checkpoint_data(const std::string& path, const FieldRegistry& fields,
       throw RunError(path + ": field " + e.path + " is sized for another grid");
     *e.data = read_dataset(r, grp, "/fields", e.path, 2, dims);
   }
-  if (!fields.series().empty()) {
-    if (H5Lexists(f, "series", H5P_DEFAULT) <= 0) r.fail("group /series", "missing");
-    Id sg(H5Gopen2(f, "series", H5P_DEFAULT), H5Gclose);
-    if (!sg.ok()) r.fail_hdf5("group /series");
-    for (const auto& e : fields.series()) {
-      const std::size_t nc = e.columns->size();
-      const std::string where = "/series/" + e.path;
-      if (H5Lexists(sg, e.path.c_str(), H5P_DEFAULT) <= 0) r.fail("dataset " + where, "missing");
-      hsize_t dims[2] = {0, 0};
-      {
-        Id ds(H5Dopen2(sg, e.path.c_str(), H5P_DEFAULT), H5Dclose);
-        if (!ds.ok()) r.fail_hdf5("dataset " + where);
-        std::string expect;
-        for (std::size_t c = 0; c < nc; ++c) expect += (c ? "," : "") + (*e.columns)[c];
-        const std::string names = read_attr_string(r, ds, "columns");
-        if (names != expect) r.fail("dataset " + where, "columns '" + names + "' do not match the scene's '" + expect + "'");
-        Id space(H5Dget_space(ds), H5Sclose);
-        if (H5Sget_simple_extent_ndims(space) != 2) r.fail("dataset " + where, "wrong rank");
-        H5Sget_simple_extent_dims(space, dims, nullptr);
-      }
-      const hsize_t expect[2] = {dims[0], hsize_t(nc)};
-      *e.rows = read_dataset(r, sg, "/series", e.path, 2, expect);
+  for (const auto& e : fields.series()) {
+    std::vector<std::string> names;
+    read_series(r, f, e.path, names, *e.rows);
+    if (names != *e.columns) {
+      std::string got, expect;
+      for (const auto& n : names) got += (got.empty() ? "" : ",") + n;
+      for (const auto& n : *e.columns) expect += (expect.empty() ? "" : ",") + n;
+      r.fail("dataset /series/" + e.path, "columns '" + got + "' do not match the scene's '" + expect + "'");
     }
   }
   fronts.clear();
@@ -467,6 +482,14 @@ void read_checkpoint_data(const std::string& path, const FieldRegistry& fields,
     }
     fronts.push_back(std::move(fr));
   }
+}
+
+void read_checkpoint_series(const std::string& path, const std::string& series, std::vector<std::string>& columns,
+                            std::vector<double>& rows) {
+  Reader r{path};
+  Id f = open_file(r);
+  check_format(r, f);
+  read_series(r, f, series, columns, rows);
 }
 
 std::vector<std::string> checkpoint_field_paths(const std::string& path) {

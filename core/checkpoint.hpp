@@ -45,6 +45,12 @@ CheckpointHeader read_checkpoint_header(const std::string& path, Grid* grid = nu
 void read_checkpoint_data(const std::string& path, const FieldRegistry& fields,
                           std::vector<Front>& fronts);
 
+// One time series of a checkpoint (/series/<series>): its column names and its rows
+// (row-major), without reading the grid fields. Throws InputError naming the file and the
+// dataset.
+void read_checkpoint_series(const std::string& path, const std::string& series, std::vector<std::string>& columns,
+                            std::vector<double>& rows);
+
 // The names (paths) of every field dataset in a checkpoint.
 std::vector<std::string> checkpoint_field_paths(const std::string& path);
 

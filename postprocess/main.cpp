@@ -74,8 +74,9 @@ void export_finest(const RunFolder& run, const Options& o, const std::string& na
   if (history) hist << history->history_header();
   std::unique_ptr<RunState> first;
   for (const auto& path : run.checkpoints) {
-    RunState s = load_run_state(path, attach_mode);
-    if (!first) first = std::make_unique<RunState>(load_run_state(path, attach_mode));
+    auto now = std::make_unique<RunState>(load_run_state(path, attach_mode));
+    if (!first) first = std::move(now);  // the first checkpoint, read once, kept for the history
+    RunState& s = now ? *now : *first;
     std::string stem = fs::path(path).stem().string();
     if (o.vtk) {
       VtiExtras extras;

@@ -4,30 +4,44 @@
 #include <map>
 
 #include "core/errors.hpp"
-#include "solve/modes.hpp"
-#include "solve/multimaterial/multimaterial_model.hpp"
+#include "core/checkpoint.hpp"
 
 namespace crater {
 
-void budget_log_of(const RunState& s, std::vector<std::string>& materials, std::vector<std::vector<double>>& rows) {
-  auto model = multimaterial::multi_model(s);
-  if (!model) throw InputError(s.scene.path + ": not a multimaterial run (no budget log)");
+void budget_log_of(const std::string& path, std::vector<std::string>& materials, std::vector<std::vector<double>>& rows) {
+  std::vector<std::string> columns;
+  std::vector<double> data;
+  read_checkpoint_series(path, "multimaterial/budget", columns, data);
+  // Columns: time, cycle, then <material>_<quantity> for every material in the model's
+  // order and for "total" (multimaterial::budget_columns): the names label the figures.
   materials.clear();
-  for (const auto& m : model->materials()) materials.push_back(m.name);
-  rows = model->log().rows();
+  const std::size_t q = BudgetSeries::kQuantities;
+  for (std::size_t c = 2; c < columns.size(); c += q) {
+    const std::string& col = columns[c];
+    const std::string tail = "_mass";
+    if (col.size() <= tail.size() || col.compare(col.size() - tail.size(), tail.size(), tail) != 0)
+      throw InputError(path + ": /series/multimaterial/budget: column '" + col + "' is not a material's mass");
+    const std::string who = col.substr(0, col.size() - tail.size());
+    if (who == "total") break;
+    materials.push_back(who);
+  }
+  rows.clear();
+  for (std::size_t k = 0; k + columns.size() <= data.size(); k += columns.size())
+    rows.emplace_back(data.begin() + std::ptrdiff_t(k), data.begin() + std::ptrdiff_t(k + columns.size()));
 }
 
 BudgetSeries read_budget_series(const std::vector<std::string>& checkpoints) {
   BudgetSeries out;
   std::vector<std::vector<double>> all;
   for (const auto& path : checkpoints) {
-    RunState s = load_run_state(path, attach_mode);
+    Grid grid;
+    read_checkpoint_header(path, &grid);
     std::vector<std::string> names;
     std::vector<std::vector<double>> rows;
-    budget_log_of(s, names, rows);
+    budget_log_of(path, names, rows);
     if (out.materials.empty()) out.materials = names;
     if (names != out.materials) throw InputError(path + ": materials differ from the run's first checkpoint");
-    out.axisymmetric = s.grid().axisymmetric();
+    out.axisymmetric = grid.axisymmetric();
     for (auto& r : rows) {
       if (r.size() != out.row_size())
         throw InputError(path + ": budget log row of " + std::to_string(r.size()) + " columns, expected " +

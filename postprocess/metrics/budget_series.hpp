@@ -32,9 +32,11 @@ struct BudgetSeries {
 };
 
 // The budget rows one checkpoint holds (those logged since the previous checkpoint) and the
-// material names of its model. The only reader of the solver's log storage: adapt it here
+// material names, in the model's order, from the log's own column names. Reads only the
+// series, not the grid fields. The only reader of the solver's log storage: adapt it here
 // when that storage changes.
-void budget_log_of(const RunState& s, std::vector<std::string>& materials, std::vector<std::vector<double>>& rows);
+void budget_log_of(const std::string& checkpoint, std::vector<std::string>& materials,
+                   std::vector<std::vector<double>>& rows);
 
 // Every step's row of a run, t = 0 first, over its checkpoints; a restarted run that logged
 // a cycle twice keeps the last row of that cycle.

@@ -458,7 +458,6 @@ class Solid final : public Physics {
     }
   }
 
-
  private:
   Eos eos_;
   Layout L_;
