@@ -26,7 +26,7 @@ class RegistryInterface final : public InterfacePhysics {
  public:
   RegistryInterface(const MaterialModels& m, std::shared_ptr<const Physics> physics)
       : physics_(std::move(physics)), L_(m.layout), G_(m.constants.G), rho0_(m.density),
-        T0_(m.constants.reference_T), damage_(m.damage_model), voids_(m.void_model),
+        damage_(m.damage_model), voids_(m.void_model),
         nw_(int(physics_->primitive_names().size())) {}
 
   const Physics& physics() const override { return *physics_; }
@@ -151,7 +151,7 @@ class RegistryInterface final : public InterfacePhysics {
 
   std::shared_ptr<const Physics> physics_;
   Layout L_;
-  double G_, rho0_, T0_;
+  double G_, rho0_;
   // 1 - xi, the share of the element's stress the matrix deviator carries (1 without
   // porosity): sigma = (1 - xi) sigma_s (void_growth.hpp).
   double matrix_fraction(const double* w) const { return L_.xi >= 0 ? 1.0 - w[L_.xi] : 1.0; }

@@ -57,6 +57,7 @@ class MultiModel final : public ModeModel {
   // Where [diagnostics] files go (crater-solve's output folder).
   void set_output_folder(const std::string& folder);
 
+  const Scene& scene() const { return scene_; }
   std::vector<MaterialBudget> budgets() const;  // per material, then the total
   const std::vector<Material>& materials() const { return mats_; }
   std::vector<Material>& materials() { return mats_; }

@@ -13,7 +13,7 @@ namespace {
 class MultiStepper : public Stepper {
  public:
   MultiStepper(RunState& s, std::shared_ptr<MultiModel> m)
-      : model_(std::move(m)), scene_(s.scene), cfl_(s.scene.solver.cfl) {
+      : model_(std::move(m)), cfl_(s.scene.solver.cfl) {
     for (auto& mat : model_->materials()) {
       mat.solver->set_time(s.header.time);
       mat.solver->set_cycle(s.header.cycle);
@@ -41,7 +41,7 @@ class MultiStepper : public Stepper {
   }
   void set_output_folder(const std::string& folder) override { model_->set_output_folder(folder); }
   std::string describe() const override {
-    const InterfaceSpec& f = scene_.interfaces;
+    const InterfaceSpec& f = model_->scene().interfaces;
     std::string out = "  materials:";
     for (const auto& m : model_->materials()) out += " " + m.name + " (" + m.physics->name() + ")";
     char buf[256];
@@ -70,7 +70,6 @@ class MultiStepper : public Stepper {
 
  private:
   std::shared_ptr<MultiModel> model_;
-  Scene scene_;
   double cfl_;
 };
 
