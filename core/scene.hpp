@@ -111,6 +111,9 @@ struct InterfaceSpec {
   // Velocity that moves a free surface's markers: "extrapolated" (the interior velocity by
   // a parabola through three probes along the normal) or "ghost" (the ghost's own).
   std::string free_surface_velocity = "extrapolated";
+  // The interface's normal Riemann problem: "acoustic" (linearised, Z = rho c_L) or
+  // "nonlinear" (elastic precursor, shock Hugoniot, release isentrope of each material).
+  std::string riemann = "acoustic";
 };
 
 // [diagnostics]: what a run writes beyond its checkpoints, for the developers' probes.

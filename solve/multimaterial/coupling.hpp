@@ -15,9 +15,13 @@
 
 namespace crater::multimaterial {
 
-// Ghost vertices of the last fill, for the progress line.
+// Ghost vertices of the last fill, for the progress line. repaired: ghosts whose first
+// state was not admissible (a mirror image of a strongly compressed state is beyond the
+// EOS's tension range) and took the interface state of the Riemann problem, or at last the
+// probed state itself; acoustic: nonlinear interface problems that could not be bracketed
+// and kept the acoustic solution.
 struct CouplingCounts {
-  long contact = 0, free = 0;
+  long contact = 0, free = 0, repaired = 0, acoustic = 0;
 };
 
 class InterfaceCoupling {

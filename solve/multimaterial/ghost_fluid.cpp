@@ -13,6 +13,17 @@
 // residual stress, a gradient) and gained 22 % of the initial kinetic energy on the coarse
 // Taylor cylinder, against 10 % by reflection (runs/taylor, pipelines/multimaterial).
 //
+// The interface problem is acoustic by default ([interfaces] riemann = "acoustic"), or
+// "nonlinear": each side's elastic-plastic wave curve, the shock Hugoniot in compression and
+// the release isentrope in expansion (InterfacePhysics::wave), and the ghost's density from
+// that wave. At 6 km/s Al on Al the acoustic line with Z = rho c_L puts the contact stress
+// at 52 GPa where the Hugoniot gives 76 GPa (unit test multimaterial.NonlinearRiemann).
+//
+// Admissibility: a ghost whose state is not admissible for its material (the reflection of
+// a state compressed to tens of GPa is a tension far beyond the EOS's range) takes the
+// interface state of the Riemann problem instead, and if that is not admissible either,
+// the probed state with the interface velocity. Each such repair is counted and reported.
+//
 // Why once per full step suffices (no per-half-step hook in cese::Solver): a full step
 // C <- V, V <- C moves information one cell per axis, so a real vertex's new state reads
 // old vertices at most one cell away in each axis (distance <= sqrt(2) h); every such
@@ -34,7 +45,8 @@ class GhostFluidCoupling final : public InterfaceCoupling {
  public:
   GhostFluidCoupling(const Scene& scene, const Grid& grid)
       : grid_(grid), band_cells_(scene.interfaces.band_cells), friction_(scene.interfaces.friction),
-        separation_(scene.interfaces.separation), mirror_free_(scene.interfaces.free_surface == "mirror") {}
+        separation_(scene.interfaces.separation), mirror_free_(scene.interfaces.free_surface == "mirror"),
+        nonlinear_(scene.interfaces.riemann == "nonlinear") {}
 
   std::string name() const override { return "ghost_fluid"; }
 
@@ -49,8 +61,14 @@ class GhostFluidCoupling final : public InterfaceCoupling {
 
   Grid grid_;
   double band_cells_, friction_;
-  bool separation_, mirror_free_;
+  bool separation_, mirror_free_, nonlinear_;
 };
+
+bool admissible(const Physics& ph, const double* U) {
+  const double* pu[kMaxComponents];
+  for (int c = 0; c < ph.components(); ++c) pu[c] = U + c;
+  return ph.first_inadmissible(1, pu) < 0;
+}
 
 void GhostFluidCoupling::fill_material(std::vector<Material>& mats, std::size_t k, CouplingCounts& n) const {
   Material& m = mats[k];
@@ -62,11 +80,11 @@ void GhostFluidCoupling::fill_material(std::vector<Material>& mats, std::size_t 
   auto& V = m.solver->vertices();
   double Ud[kMaxComponents];
   m.physics->to_conserved(m.dormant.data(), Ud);
-  long contacts = 0, frees = 0;
+  long contacts = 0, frees = 0, repaired = 0, acoustic = 0;
   m.free_ghost.assign(g.node_count(), 0);
   // Writes only vertices outside m's region and reads only vertices inside it (probes),
   // so the order of the vertices does not matter and threads give the same result.
-#pragma omp parallel for schedule(dynamic, 4) reduction(+ : contacts, frees)
+#pragma omp parallel for schedule(dynamic, 4) reduction(+ : contacts, frees, repaired, acoustic)
   for (int j = 0; j <= g.cells[1]; ++j) {
     double wa[kMaxComponents], wb[kMaxComponents], wg[kMaxComponents], U[kMaxComponents];
     for (int i = 0; i <= g.cells[0]; ++i) {
@@ -95,37 +113,71 @@ void GhostFluidCoupling::fill_material(std::vector<Material>& mats, std::size_t 
         if (d < gap) gap = d, other = int(q);
       }
       InterfaceState st;
-      bool in_contact = false;
+      WaveEnd end;
+      bool have_end = false, in_contact = false;
+      const SideState sa{&A, wa, fa, nx, ny};
       if (other >= 0) {
         const Material& b = mats[std::size_t(other)];
         const double dist = std::max(gap, 0.0) + probe_depth;
         if (probe(g, b, xi + dist * nx, yi + dist * ny, wb)) {
-          st = contact(fa, b.iface->face(wb, nx, ny), friction_, separation_);
+          if (nonlinear_) {
+            const SideState sb{b.iface.get(), wb, b.iface->face(wb, -nx, -ny), -nx, -ny};
+            have_end = contact_nonlinear(sa, sb, friction_, separation_, st, end);
+          }
+          if (!have_end) {
+            if (nonlinear_) ++acoustic;
+            st = contact(fa, b.iface->face(wb, nx, ny), friction_, separation_);
+          }
           in_contact = st.contact;
+        }
+      }
+      if (other < 0 || (!in_contact && !have_end)) {
+        if (nonlinear_) {
+          have_end = free_surface_nonlinear(sa, st, end);
+          if (!have_end) ++acoustic, st = free_surface(fa);
         } else {
           st = free_surface(fa);
         }
-      } else {
-        st = free_surface(fa);
       }
       if (in_contact) ++contacts; else ++frees;
       if (!in_contact) m.free_ghost[p] = 1;
+      // The state of the interface problem: A's probed state with the interface's normal
+      // velocity and traction, its tangential velocity and shear traction.
+      auto interface_ghost = [&](double* out) {
+        if (have_end) A.with_wave(wa, nx, ny, st.u, st.ut, st.sigma, st.tau, end, out);
+        else A.with_traction(wa, nx, ny, st.u, st.ut, st.sigma, st.tau, out);
+      };
+      bool mirrored = false;
       if (!in_contact && mirror_free_) {
         // Free surface by reflection of the image point's state (see the file comment).
         double wi[kMaxComponents];
         if (!probe(g, m, x - 2 * ph * nx, y - 2 * ph * ny, wi)) { put(Ud); continue; }
         A.reflected(wi, nx, ny, wg);
+        mirrored = true;
       } else {
-        // A's probed state with the interface's normal velocity and traction, its
-        // tangential velocity and shear traction from the Riemann problem.
-        A.with_traction(wa, nx, ny, st.u, st.ut, st.sigma, st.tau, wg);
+        interface_ghost(wg);
       }
       m.physics->to_conserved(wg, U);
+      if (!admissible(*m.physics, U)) {
+        ++repaired;
+        if (mirrored) {
+          interface_ghost(wg);
+          m.physics->to_conserved(wg, U);
+        }
+        if (!admissible(*m.physics, U)) {
+          for (int c = 0; c < A.primitives(); ++c) wg[c] = wa[c];
+          wg[1] = st.u * nx - st.ut * ny;
+          wg[2] = st.u * ny + st.ut * nx;
+          m.physics->to_conserved(wg, U);
+        }
+      }
       put(U);
     }
   }
   n.contact += contacts;
   n.free += frees;
+  n.repaired += repaired;
+  n.acoustic += acoustic;
 }
 
 }  // namespace

@@ -122,7 +122,11 @@ void MultiModel::resume_outflow() {
   if (!rows.empty()) outflow_.restore(outflow_of_row(rows.back(), mats_.size()));
 }
 
-void MultiModel::fill() { counts_ = coupling_->fill(mats_); }
+void MultiModel::fill() {
+  counts_ = coupling_->fill(mats_);
+  repaired_ += counts_.repaired;
+  acoustic_ += counts_.acoustic;
+}
 
 double MultiModel::stable_dt(double cfl) const {
   double dt = std::numeric_limits<double>::infinity();

@@ -68,6 +68,9 @@ class MultiModel final : public ModeModel {
   // Ghost vertices of the last coupling fill: in contact / free.
   long contact_vertices() const { return counts_.contact; }
   long free_vertices() const { return counts_.free; }
+  // Since the start of this run: ghosts repaired, nonlinear problems left acoustic.
+  long repaired_ghosts() const { return repaired_; }
+  long acoustic_fallbacks() const { return acoustic_; }
   std::vector<std::string> budget_columns() const { return multimaterial::budget_columns(mats_); }
 
  private:
@@ -95,6 +98,7 @@ class MultiModel final : public ModeModel {
   std::unique_ptr<StepDiagnostics> diagnostics_;  // null unless the scene asks
   BudgetLog log_;
   CouplingCounts counts_;
+  long repaired_ = 0, acoustic_ = 0;
   bool phi_valid_ = false;  // vertex level sets match the fronts (set after a step)
   std::vector<Stage> stages_;
   std::vector<double> stage_seconds_;

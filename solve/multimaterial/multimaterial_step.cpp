@@ -37,7 +37,13 @@ class MultiStepper : public Stepper {
     std::snprintf(buf, sizeof buf, "mass %.9e  energy %.9e  kinetic %.6e  contact/free ghosts %ld/%ld",
                   b.back().mass, b.back().energy, b.back().kinetic, model_->contact_vertices(),
                   model_->free_vertices());
-    return buf;
+    out = buf;
+    if (model_->repaired_ghosts() > 0 || model_->acoustic_fallbacks() > 0) {
+      std::snprintf(buf, sizeof buf, "  repaired ghosts %ld, acoustic fallbacks %ld", model_->repaired_ghosts(),
+                    model_->acoustic_fallbacks());
+      out += buf;
+    }
+    return out;
   }
   void set_output_folder(const std::string& folder) override { model_->set_output_folder(folder); }
   std::string describe() const override {
@@ -46,8 +52,9 @@ class MultiStepper : public Stepper {
     for (const auto& m : model_->materials()) out += " " + m.name + " (" + m.physics->name() + ")";
     char buf[256];
     std::snprintf(buf, sizeof buf, "\n  interfaces: coupling %s, band %.3g cells, friction %.3g, separation %s, free surface %s, "
-                  "free-surface velocity %s\n  step:", f.coupling.c_str(), f.band_cells, f.friction,
-                  f.separation ? "on" : "off", f.free_surface.c_str(), f.free_surface_velocity.c_str());
+                  "free-surface velocity %s, Riemann problem %s\n  step:", f.coupling.c_str(), f.band_cells, f.friction,
+                  f.separation ? "on" : "off", f.free_surface.c_str(), f.free_surface_velocity.c_str(),
+                  f.riemann.c_str());
     out += buf;
     const auto names = model_->stage_names();
     for (std::size_t k = 0; k < names.size(); ++k) out += (k ? ", " : " ") + names[k];

@@ -21,6 +21,15 @@ struct FaceState {
   double Z = 0, Zs = 0;      // longitudinal (rho c_L) and shear (rho c_s) impedance
 };
 
+// The end of a normal wave from a material's state (InterfacePhysics::wave): the change of
+// normal velocity along the outward normal, and the bulk state behind the wave.
+struct WaveEnd {
+  double du = 0;   // u* - u along n (a release moves the face outward: du > 0)
+  double rho = 0;  // density behind the wave
+  double p = 0;    // pressure behind the wave
+  bool ok = true;  // false: the EOS gave out along the way (the curve is cut there)
+};
+
 class InterfacePhysics {
  public:
   virtual ~InterfacePhysics() = default;
@@ -35,6 +44,17 @@ class InterfacePhysics {
   // kept, the density moved along the material's Hugoniot to the new normal stress.
   virtual void with_traction(const double* w, double nx, double ny, double un, double ut, double sigma,
                              double tau, double* out) const = 0;
+  // The material's normal wave curve: the wave that takes the normal traction of w (outward
+  // normal n) to sigma. An elastic precursor (longitudinal impedance rho c_L) up to the
+  // yield limit of the normal deviator, then the plastic wave with the deviator at yield:
+  // on the Rankine-Hugoniot curve through the elastic-limit state in compression, along
+  // its release isentrope in expansion. A fluid has only the bulk wave. u* = u + du is the
+  // face's normal velocity behind it; the curve rises monotonically with sigma.
+  virtual WaveEnd wave(const double* w, double nx, double ny, double sigma) const = 0;
+  // with_traction with the density of a wave end instead of the Hugoniot's: the ghost of
+  // the nonlinear interface problem (normal traction sigma exactly, deviator kept).
+  virtual void with_wave(const double* w, double nx, double ny, double un, double ut, double sigma,
+                         double tau, const WaveEnd& end, double* out) const = 0;
   // The mirror image of w across a plane of normal n: velocities kept, normal and shear
   // traction reversed (a ghost whose traction vanishes midway), density on the Hugoniot.
   virtual void reflected(const double* w, double nx, double ny, double* out) const = 0;
