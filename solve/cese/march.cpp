@@ -605,7 +605,10 @@ void Solver::half_step(Level& src, Level& dst, bool to_cells, double dt) {
       // Old centres: their ghosts copy the reduced interior (and may wrap periodically).
       halo_->exchange(src);
       halo_->exchange(reduced);
-      rows[0] = rows[nrows - 1] = 1;
+      // Only rows the step marches: an inactive row's old centres were never formed, and
+      // marching it read them (a NaN at vertex (0, 0) of a 12 km/s impact).
+      rows[0] = active.empty() || active[0];
+      rows[nrows - 1] = active.empty() || active[nrows - 1];
     }
     (void)n0;
     for (auto& b : bad) b.clear();

@@ -79,18 +79,18 @@ class RegistryInterface final : public InterfacePhysics {
 
   void with_wave(const double* wa, double nx, double ny, double un, double ut, double sigma, double tau,
                  const WaveEnd& end, double* wg) const override {
-    double snn = 0, stt = 0, snt = 0;
     for (int c = 0; c < nw_; ++c) wg[c] = wa[c];
     wg[1] = un * nx - ut * ny;
     wg[2] = un * ny + ut * nx;
+    wg[0] = end.rho;
+    wg[3] = end.snn - sigma;  // = end.p up to the root's tolerance
     if (L_.sxx >= 0) {
+      double snn = 0, stt = 0, snt = 0;
       const double a = matrix_fraction(wa);
       rotate_in(nx, ny, a * wa[L_.sxx], a * wa[L_.syy], a * wa[L_.sxy], snn, stt, snt);
-      rotate_out(nx, ny, snn, stt, tau, wg[L_.sxx], wg[L_.syy], wg[L_.sxy]);
+      rotate_out(nx, ny, end.snn, stt - 0.5 * (end.snn - snn), tau, wg[L_.sxx], wg[L_.syy], wg[L_.sxy]);
       if (L_.xi >= 0) wg[L_.sxx] /= a, wg[L_.syy] /= a, wg[L_.sxy] /= a;
     }
-    wg[0] = end.rho;
-    wg[3] = snn - sigma;
   }
 
   void reflected(const double* wi, double nx, double ny, double* wg) const override {
@@ -225,7 +225,7 @@ double RegistryInterface::yield_stress(const double* w) const {
 WaveEnd RegistryInterface::bulk_wave(const double* w, double rho, double e, double p, double snn,
                                      double p_t) const {
   WaveEnd r;
-  r.rho = rho, r.p = p;
+  r.rho = rho, r.p = p, r.snn = snn;
   if (p_t == p) return r;
   const double P = p - snn, P_t = p_t - snn;  // normal stress, compression positive
   if (p_t > p) {
@@ -283,7 +283,7 @@ WaveEnd RegistryInterface::wave(const double* w, double nx, double ny, double si
   if (L_.sxx >= 0) rotate_in(nx, ny, a * w[L_.sxx], a * w[L_.syy], a * w[L_.sxy], snn, stt, snt);
   const double sig_a = -p + snn;
   WaveEnd r;
-  r.rho = rho, r.p = p;
+  r.rho = rho, r.p = p, r.snn = snn;
   if (sigma == sig_a) return r;
   double wr[kMaxComponents], U[kMaxComponents];
   for (int c = 0; c < nw_; ++c) wr[c] = w[c];
@@ -307,6 +307,7 @@ WaveEnd RegistryInterface::wave(const double* w, double nx, double ny, double si
     r.du = -dP / Z;
     r.rho = rho / (1.0 - eps);
     r.p = p + rho * b.cb2 * eps;
+    r.snn = snn - (4.0 * G / 3.0) * eps;
     return r;
   }
   // Elastic part to the limit, then the plastic wave with the deviator at yield.

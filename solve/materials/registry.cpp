@@ -49,7 +49,7 @@ const std::map<std::string, EosFactory>& eos_registry() {
   static const std::map<std::string, EosFactory> r = {
       {MieGruneisen::kName,
        [](const MaterialModels& m, Params& p) {
-         p.keys({"model", "c0", "s", "gamma0"});
+         p.keys({"model", "c0", "s", "gamma0", "tensile_limit"});
          MieGruneisen e;
          e.rho0 = m.density;
          e.c0 = p.get("c0", dim::velocity);
@@ -57,6 +57,11 @@ const std::map<std::string, EosFactory>& eos_registry() {
          e.gamma0 = p.get("gamma0", dim::none);
          positive(p, "c0", e.c0);
          positive(p, "gamma0", e.gamma0);
+         if (p.has("tensile_limit")) {
+           const double T = p.get("tensile_limit", dim::pressure);
+           positive(p, "tensile_limit", T);
+           e.p_min = -T;
+         }
          if (e.s < 1.0) p.fail("s", "the Hugoniot slope must be >= 1");
          p.finish();
          return build(e, m);

@@ -370,7 +370,7 @@ class Solid final : public Physics {
   }
   std::string violation(const double* U) const override {
     const auto names = L_.conserved_names();
-    char buf[200];
+    char buf[320];
     for (int c = 0; c < L_.n; ++c)
       if (!std::isfinite(U[c])) {
         std::snprintf(buf, sizeof buf, "%s is not finite", names[c].c_str());
@@ -381,6 +381,11 @@ class Solid final : public Physics {
       std::snprintf(buf, sizeof buf, "porosity xi = %.6g outside [0, 1)", U[L_.xi]);
     else if (!(l.rho > 0.0)) std::snprintf(buf, sizeof buf, "density = %.6g kg/m^3", l.rho);
     else if (!std::isfinite(l.p)) std::snprintf(buf, sizeof buf, "pressure is not finite");
+    else if (!(l.c2 > 0.0) && l.p < 0.0)
+      std::snprintf(buf, sizeof buf,
+                    "bulk sound speed squared = %.6g m^2/s^2 at p = %.4g Pa, rho = %.6g kg/m^3: tension beyond "
+                    "the EOS's range (a tensile limit, [eos] tensile_limit, or a damage model lets it fail)",
+                    l.c2, l.p, l.rho);
     else if (!(l.c2 > 0.0))
       std::snprintf(buf, sizeof buf, "bulk sound speed squared = %.6g m^2/s^2", l.c2);
     else

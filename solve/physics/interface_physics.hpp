@@ -27,6 +27,7 @@ struct WaveEnd {
   double du = 0;   // u* - u along n (a release moves the face outward: du > 0)
   double rho = 0;  // density behind the wave
   double p = 0;    // pressure behind the wave
+  double snn = 0;  // normal deviator behind the wave (the traction is -p + snn)
   bool ok = true;  // false: the EOS gave out along the way (the curve is cut there)
 };
 
@@ -51,8 +52,10 @@ class InterfacePhysics {
   // its release isentrope in expansion. A fluid has only the bulk wave. u* = u + du is the
   // face's normal velocity behind it; the curve rises monotonically with sigma.
   virtual WaveEnd wave(const double* w, double nx, double ny, double sigma) const = 0;
-  // with_traction with the density of a wave end instead of the Hugoniot's: the ghost of
-  // the nonlinear interface problem (normal traction sigma exactly, deviator kept).
+  // The state behind a wave (the ghost of the nonlinear interface problem): w with normal
+  // velocity un, tangential velocity ut, shear traction tau, and the wave end's density,
+  // pressure and normal deviator (the in-plane tangential and hoop deviators each take
+  // minus half its change, as in uniaxial strain), so that the normal traction is sigma.
   virtual void with_wave(const double* w, double nx, double ny, double un, double ut, double sigma,
                          double tau, const WaveEnd& end, double* out) const = 0;
   // The mirror image of w across a plane of normal n: velocities kept, normal and shear

@@ -154,3 +154,35 @@ TEST(InterfaceWaves, CurveIsMonotoneAndContinuous) {
     last = r.du;
   }
 }
+
+// [eos] tensile_limit: the pressure is held at -T where the EOS gives more tension, with
+// the intact EOS's derivatives (the sound speed stays real); above it nothing changes.
+TEST(InterfaceWaves, TensileLimitHoldsThePressure) {
+  const std::string base = library_material_text("al1100");
+  const MaterialModels intact = parse_material_models("al", base);
+  auto with_limit = [&](const std::string& v) {
+    std::string t = base;
+    const auto k = t.find("[eos]\n");
+    EXPECT_NE(k, std::string::npos);
+    return t.insert(k + 6, "tensile_limit = " + v + "\n");
+  };
+  const MaterialModels cut = parse_material_models("al", with_limit("2.0e9"));
+  Side a(intact), b(cut);
+  // A hot expanded state (a 12 km/s impact's released projectile): rho 1300, e 6 MJ/kg.
+  std::vector<double> U(std::size_t(a.physics->components()), 0.0), w(U.size(), 0.0);
+  auto pressure = [&](const Side& s) {
+    s.physics->to_primitive(U.data(), w.data());
+    return w[3];
+  };
+  U[0] = 1300.0, U[3] = 1300.0 * 6.0e6;
+  const double* pu[kMaxComponents];
+  for (std::size_t c = 0; c < U.size(); ++c) pu[c] = &U[c];
+  EXPECT_EQ(a.physics->first_inadmissible(1, pu), 0);  // c^2 < 0: p_eos ~ -10 GPa
+  EXPECT_LT(pressure(a), -9e9);
+  EXPECT_EQ(b.physics->first_inadmissible(1, pu), -1);
+  EXPECT_DOUBLE_EQ(pressure(b), -2.0e9);
+  // A mild state is the same bit for bit.
+  U[0] = 2700.0, U[3] = 2700.0 * 1.0e5;
+  EXPECT_EQ(pressure(a), pressure(b));
+  EXPECT_THROW(make_physics(parse_material_models("al", with_limit("-1.0"))), std::exception);
+}

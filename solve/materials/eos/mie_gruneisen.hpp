@@ -6,12 +6,30 @@
 //   f = rho0 C0^2 mu                                               (mu < 0).
 // Tension (p < 0) is a legitimate solid state; admissible while the bulk sound speed is
 // real and the state lies before the Hugoniot's pole.
+//
+// Tensile limit ([eos] tensile_limit = T, optional): the pressure is held at -T where the
+// EOS gives more tension, p = max(p_eos, -T), the hydrodynamic tensile cutoff of hydrocodes
+// (the material fails in tension and opens without carrying more; no memory: compressed
+// again it carries pressure as before). The derivatives stay those of the intact EOS, so
+// the sound speed stays real: c^2 = c0^2 + Gamma0 rho0 p / rho^2 in expansion is negative
+// only below p = -c0^2 rho^2 / (Gamma0 rho0), about -9 GPa for Al 1100 at half its density,
+// which hot material released from a 10-12 km/s impact reaches (expanded to rho ~ 1300 kg/m^3
+// at e ~ 6 MJ/kg, p_eos ~ -10 GPa) and a cutoff of a few GPa never does. Without the key the
+// EOS is unchanged.
+#include <limits>
+
 #include "solve/materials/eos/eos_state.hpp"
 
 namespace crater::materials {
 
 struct MieGruneisen : crater::MieGruneisenEos {
   static constexpr const char* kName = "mie_gruneisen";
+  double p_min = -std::numeric_limits<double>::infinity();  // -tensile_limit
+  EosValue eval(double rho, double eps) const {
+    EosValue v = crater::MieGruneisenEos::eval(rho, eps);
+    if (v.p < p_min) v.p = p_min;
+    return v;
+  }
   // Beyond the pole (1 - (s - 1) mu -> 0) the EOS is meaningless.
   bool admissible(double rho, const EosValue&, double c2) const {
     return c2 > 0.0 && (s <= 1.0 || rho / rho0 - 1.0 < 1.0 / (s - 1.0));
