@@ -114,6 +114,9 @@ struct InterfaceSpec {
   // The interface's normal Riemann problem: "acoustic" (linearised, Z = rho c_L) or
   // "nonlinear" (elastic precursor, shock Hugoniot, release isentrope of each material).
   std::string riemann = "acoustic";
+  // "none", or "budget": each material's mass and energy defect of a step put back near its
+  // front (solve/multimaterial/conservation_correction.hpp).
+  std::string correction = "none";
 };
 
 // [diagnostics]: what a run writes beyond its checkpoints, for the developers' probes.

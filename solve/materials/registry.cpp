@@ -58,9 +58,12 @@ const std::map<std::string, EosFactory>& eos_registry() {
          positive(p, "c0", e.c0);
          positive(p, "gamma0", e.gamma0);
          if (p.has("tensile_limit")) {
-           const double T = p.get("tensile_limit", dim::pressure);
-           positive(p, "tensile_limit", T);
-           e.p_min = -T;
+           e.tensile_limit = p.get("tensile_limit", dim::pressure);
+           positive(p, "tensile_limit", e.tensile_limit);
+           const double most = e.rho0 * e.c0 * e.c0 / e.gamma0;
+           if (!(e.tensile_limit < most))
+             p.fail("tensile_limit", "must be below rho0 c0^2 / gamma0 = " + std::to_string(most) +
+                                         " Pa, where the cutoff's sound speed stays real");
          }
          if (e.s < 1.0) p.fail("s", "the Hugoniot slope must be >= 1");
          p.finish();

@@ -33,6 +33,10 @@ class InterfaceCoupling {
   // After the march: what the interfaces exchanged over dt (a conservative coupling
   // corrects both sides here). The ghost fluid exchanges nothing beyond its ghost states.
   virtual void exchange(std::vector<Material>& /*mats*/, double /*dt*/) {}
+  // Power of the interface tractions on material k at the last fill (W per radian in r-z,
+  // per unit depth in plane strain): the surface integral of t.u* over k's contact
+  // interfaces, from the Riemann states (zero at free surfaces).
+  virtual double interface_power(std::size_t /*k*/) const { return 0.0; }
 };
 
 // The coupling the scene's [interfaces] section names.

@@ -33,6 +33,7 @@
 // stress), which never reaches its real region within a step.
 #include <cmath>
 
+#include "core/levelset.hpp"
 #include "solve/multimaterial/coupling.hpp"
 #include "solve/multimaterial/interface_riemann.hpp"
 #include "solve/multimaterial/sampling.hpp"
@@ -49,9 +50,11 @@ class GhostFluidCoupling final : public InterfaceCoupling {
         nonlinear_(scene.interfaces.riemann == "nonlinear") {}
 
   std::string name() const override { return "ghost_fluid"; }
+  double interface_power(std::size_t k) const override { return k < power_.size() ? power_[k] : 0.0; }
 
   CouplingCounts fill(std::vector<Material>& mats) override {
     CouplingCounts n;
+    power_.assign(mats.size(), 0.0);
     for (std::size_t k = 0; k < mats.size(); ++k) fill_material(mats, k, n);
     return n;
   }
@@ -62,6 +65,7 @@ class GhostFluidCoupling final : public InterfaceCoupling {
   Grid grid_;
   double band_cells_, friction_;
   bool separation_, mirror_free_, nonlinear_;
+  mutable std::vector<double> power_;  // per material, from the last fill
 };
 
 bool admissible(const Physics& ph, const double* U) {
@@ -81,10 +85,22 @@ void GhostFluidCoupling::fill_material(std::vector<Material>& mats, std::size_t 
   double Ud[kMaxComponents];
   m.physics->to_conserved(m.dormant.data(), Ud);
   long contacts = 0, frees = 0, repaired = 0, acoustic = 0;
+  // The interface power on m as a level-set surface integral, sum of t.u* delta(phi) dV over
+  // the contact ghosts within the budgets' Heaviside width (one side of the smoothed delta,
+  // hence the factor 2): the same smoothing as the budgets' content. Each pair of materials
+  // is integrated once, on the side of the lower index, and the other side gets the
+  // opposite, so that what one gives the other receives exactly (integrated on both sides
+  // the two sums missed each other by 11 % of the energy of a sliding contact in 10 us).
+  const int nm = int(mats.size());
+  const double eps = kHeavisideWidthCells * h;
+  std::vector<double> mx(std::size_t(g.cells[0] + 1));
+  for (int i = 0; i <= g.cells[0]; ++i) mx[std::size_t(i)] = se_moment(g, 0, i);
+  std::vector<double> pw(std::size_t(nm), 0.0);
+  double* power = pw.data();
   m.free_ghost.assign(g.node_count(), 0);
   // Writes only vertices outside m's region and reads only vertices inside it (probes),
   // so the order of the vertices does not matter and threads give the same result.
-#pragma omp parallel for schedule(dynamic, 4) reduction(+ : contacts, frees, repaired, acoustic)
+#pragma omp parallel for schedule(dynamic, 4) reduction(+ : contacts, frees, repaired, acoustic, power[:nm])
   for (int j = 0; j <= g.cells[1]; ++j) {
     double wa[kMaxComponents], wb[kMaxComponents], wg[kMaxComponents], U[kMaxComponents];
     for (int i = 0; i <= g.cells[0]; ++i) {
@@ -140,6 +156,12 @@ void GhostFluidCoupling::fill_material(std::vector<Material>& mats, std::size_t 
         }
       }
       if (in_contact) ++contacts; else ++frees;
+      if (in_contact && ph < eps && other > int(k)) {
+        const double delta = (1.0 + std::cos(M_PI * ph / eps)) / (2.0 * eps);
+        const double P = 2.0 * delta * mx[std::size_t(i)] * se_moment(g, 1, j) * (st.sigma * st.u + st.tau * st.ut);
+        power[k] += P;
+        power[other] -= P;
+      }
       if (!in_contact) m.free_ghost[p] = 1;
       // The state of the interface problem: A's probed state with the interface's normal
       // velocity and traction, its tangential velocity and shear traction.
@@ -174,6 +196,7 @@ void GhostFluidCoupling::fill_material(std::vector<Material>& mats, std::size_t 
       put(U);
     }
   }
+  for (int q = 0; q < nm; ++q) power_[std::size_t(q)] += pw[std::size_t(q)];
   n.contact += contacts;
   n.free += frees;
   n.repaired += repaired;

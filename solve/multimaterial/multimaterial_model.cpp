@@ -15,6 +15,7 @@ MultiModel::MultiModel(const Scene& scene)
       coupling_(make_coupling(scene, grid_)), motion_(scene, grid_, sides_),
       outflow_(grid_, scheme_boundaries(scene), mats_.size()) {
   if (scene.diagnostics.step_budgets) diagnostics_ = std::make_unique<StepDiagnostics>(scene, grid_);
+  if (scene.interfaces.correction == "budget") correction_ = std::make_unique<ConservationCorrection>(grid_);
   build_stages();
 }
 
@@ -29,6 +30,11 @@ void MultiModel::build_stages() {
     if (!phi_valid_) level_sets_.project(c.s.fronts, mats_);
   });
   if (diagnostics_) add("diagnostics: before coupling", [this](StepContext&) { diagnostics_->before_coupling(mats_); });
+  if (correction_)
+    add("conservation correction: start", [this](StepContext&) {
+      correction_->start(mats_);
+      outflow_start_ = outflow_.totals();
+    });
   add("coupling", [this](StepContext&) { fill(); });
   if (diagnostics_) add("diagnostics: after coupling", [this](StepContext&) { diagnostics_->after_coupling(mats_); });
   add("front velocity", [this](StepContext&) { motion_.start(mats_); });
@@ -42,6 +48,17 @@ void MultiModel::build_stages() {
     level_sets_.project(c.s.fronts, mats_);
     phi_valid_ = true;
   });
+  if (correction_)
+    add("conservation correction", [this](StepContext& c) {
+      std::vector<double> power(mats_.size()), om(mats_.size()), oe(mats_.size());
+      const auto& tot = outflow_.totals();
+      for (std::size_t q = 0; q < mats_.size(); ++q) {
+        power[q] = coupling_->interface_power(q);
+        om[q] = tot[q][0] - outflow_start_[q][0];
+        oe[q] = tot[q][3] - outflow_start_[q][3];
+      }
+      correction_->apply(mats_, power, c.dt, om, oe);
+    });
   if (diagnostics_)
     add("diagnostics: after step", [this](StepContext& c) { diagnostics_->after_step(mats_, c.s.fronts, c.t + c.dt); });
   add("budgets", [this](StepContext& c) {

@@ -27,6 +27,7 @@
 #include "core/run_state.hpp"
 #include "solve/multimaterial/boundary_outflow.hpp"
 #include "solve/multimaterial/budgets.hpp"
+#include "solve/multimaterial/conservation_correction.hpp"
 #include "solve/multimaterial/coupling.hpp"
 #include "solve/multimaterial/diagnostics.hpp"
 #include "solve/multimaterial/front_motion.hpp"
@@ -71,6 +72,7 @@ class MultiModel final : public ModeModel {
   // Since the start of this run: ghosts repaired, nonlinear problems left acoustic.
   long repaired_ghosts() const { return repaired_; }
   long acoustic_fallbacks() const { return acoustic_; }
+  const ConservationCorrection* correction() const { return correction_.get(); }
   std::vector<std::string> budget_columns() const { return multimaterial::budget_columns(mats_); }
 
  private:
@@ -97,6 +99,8 @@ class MultiModel final : public ModeModel {
   BoundaryOutflow outflow_;
   std::unique_ptr<StepDiagnostics> diagnostics_;  // null unless the scene asks
   BudgetLog log_;
+  std::unique_ptr<ConservationCorrection> correction_;  // null unless the scene asks
+  std::vector<std::array<double, 5>> outflow_start_;
   CouplingCounts counts_;
   long repaired_ = 0, acoustic_ = 0;
   bool phi_valid_ = false;  // vertex level sets match the fronts (set after a step)

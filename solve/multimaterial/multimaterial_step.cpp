@@ -43,6 +43,10 @@ class MultiStepper : public Stepper {
                     model_->acoustic_fallbacks());
       out += buf;
     }
+    if (const auto* c = model_->correction()) {
+      std::snprintf(buf, sizeof buf, "  correction held back: mass %.3e energy %.3e", c->held_mass(), c->held_energy());
+      out += buf;
+    }
     return out;
   }
   void set_output_folder(const std::string& folder) override { model_->set_output_folder(folder); }

@@ -155,8 +155,9 @@ TEST(InterfaceWaves, CurveIsMonotoneAndContinuous) {
   }
 }
 
-// [eos] tensile_limit: the pressure is held at -T where the EOS gives more tension, with
-// the intact EOS's derivatives (the sound speed stays real); above it nothing changes.
+// [eos] tensile_limit: the pressure is held at -T (rho/rho0)^2 where the EOS gives more
+// tension, with the intact EOS's derivatives (the sound speed stays real); above it nothing
+// changes.
 TEST(InterfaceWaves, TensileLimitHoldsThePressure) {
   const std::string base = library_material_text("al1100");
   const MaterialModels intact = parse_material_models("al", base);
@@ -180,9 +181,13 @@ TEST(InterfaceWaves, TensileLimitHoldsThePressure) {
   EXPECT_EQ(a.physics->first_inadmissible(1, pu), 0);  // c^2 < 0: p_eos ~ -10 GPa
   EXPECT_LT(pressure(a), -9e9);
   EXPECT_EQ(b.physics->first_inadmissible(1, pu), -1);
-  EXPECT_DOUBLE_EQ(pressure(b), -2.0e9);
+  EXPECT_DOUBLE_EQ(pressure(b), -2.0e9 * (1300.0 / 2770.0) * (1300.0 / 2770.0));
+  // Expanded to 610 kg/m^3 (the axis of a 6 km/s projectile at 0.1 mm): still admissible.
+  U[0] = 610.0, U[3] = 610.0 * 6.0e6;
+  EXPECT_EQ(b.physics->first_inadmissible(1, pu), -1);
   // A mild state is the same bit for bit.
   U[0] = 2700.0, U[3] = 2700.0 * 1.0e5;
   EXPECT_EQ(pressure(a), pressure(b));
   EXPECT_THROW(make_physics(parse_material_models("al", with_limit("-1.0"))), std::exception);
+  EXPECT_THROW(make_physics(parse_material_models("al", with_limit("50e9"))), std::exception);
 }

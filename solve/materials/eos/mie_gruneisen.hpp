@@ -7,27 +7,30 @@
 // Tension (p < 0) is a legitimate solid state; admissible while the bulk sound speed is
 // real and the state lies before the Hugoniot's pole.
 //
-// Tensile limit ([eos] tensile_limit = T, optional): the pressure is held at -T where the
-// EOS gives more tension, p = max(p_eos, -T), the hydrodynamic tensile cutoff of hydrocodes
-// (the material fails in tension and opens without carrying more; no memory: compressed
-// again it carries pressure as before). The derivatives stay those of the intact EOS, so
-// the sound speed stays real: c^2 = c0^2 + Gamma0 rho0 p / rho^2 in expansion is negative
-// only below p = -c0^2 rho^2 / (Gamma0 rho0), about -9 GPa for Al 1100 at half its density,
-// which hot material released from a 10-12 km/s impact reaches (expanded to rho ~ 1300 kg/m^3
-// at e ~ 6 MJ/kg, p_eos ~ -10 GPa) and a cutoff of a few GPa never does. Without the key the
-// EOS is unchanged.
-#include <limits>
-
+// Tensile limit ([eos] tensile_limit = T, optional): the pressure is held at
+// p_min = -T (rho/rho0)^2 where the EOS gives more tension, p = max(p_eos, p_min): the
+// hydrodynamic tensile cutoff of hydrocodes (the material fails in tension and opens
+// without carrying more; no memory: compressed again it carries pressure as before), with
+// the load-bearing section of the opening material falling as (rho/rho0)^2. The derivatives
+// stay those of the intact EOS; in expansion c^2 = c0^2 + Gamma0 rho0 p / rho^2, which the
+// cutoff holds at c0^2 - Gamma0 T / rho0 > 0 at any density (T < rho0 c0^2 / Gamma0, 41 GPa
+// for Al 1100, checked at input). Without a cutoff, hot material released from a 10-12 km/s
+// impact (rho ~ 1300 kg/m^3 at 6 MJ/kg, p_eos ~ -10 GPa) has an imaginary sound speed; a
+// constant cutoff of 2 GPa still lost it at 0.1 mm, where the projectile's axis expanded to
+// 610 kg/m^3. Without the key the EOS is unchanged.
 #include "solve/materials/eos/eos_state.hpp"
 
 namespace crater::materials {
 
 struct MieGruneisen : crater::MieGruneisenEos {
   static constexpr const char* kName = "mie_gruneisen";
-  double p_min = -std::numeric_limits<double>::infinity();  // -tensile_limit
+  double tensile_limit = 0.0;  // T (Pa); 0: no cutoff
   EosValue eval(double rho, double eps) const {
     EosValue v = crater::MieGruneisenEos::eval(rho, eps);
-    if (v.p < p_min) v.p = p_min;
+    if (tensile_limit > 0.0) {
+      const double x = rho / rho0, p_min = -tensile_limit * x * x;
+      if (v.p < p_min) v.p = p_min;
+    }
     return v;
   }
   // Beyond the pole (1 - (s - 1) mu -> 0) the EOS is meaningless.
