@@ -13,6 +13,7 @@
 #include "core/levelset.hpp"
 #include "core/scene.hpp"
 #include "preprocess/initial_state.hpp"
+#include "preprocess/range_warnings.hpp"
 #include "preprocess/resources.hpp"
 
 using namespace crater;
@@ -57,6 +58,8 @@ int main(int argc, char** argv) {
     Scene scene = parse_scene_file(scene_path, overrides);
     if (!quiet)
       for (const auto& o : effective_overrides(overrides)) std::printf("crater-pre: --set %s\n", o.text().c_str());
+    // Values beyond the models' range: said even with -q, and the run goes on.
+    for (const auto& w : range_warnings(scene)) std::fprintf(stderr, "crater-pre: warning: %s\n", w.c_str());
     // 2. The memory its grid arrays will take, from the mode's model on small grids: a
     // scene that does not fit in the memory available now is refused before any of them
     // is allocated.

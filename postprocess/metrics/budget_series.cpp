@@ -8,7 +8,8 @@
 
 namespace crater {
 
-void budget_log_of(const std::string& path, std::vector<std::string>& materials, std::vector<std::vector<double>>& rows) {
+void budget_log_of(const std::string& path, std::vector<std::string>& materials, std::vector<std::vector<double>>& rows,
+                   bool& has_wall) {
   std::vector<std::string> columns;
   std::vector<double> data;
   read_checkpoint_series(path, "multimaterial/budget", columns, data);
@@ -25,6 +26,10 @@ void budget_log_of(const std::string& path, std::vector<std::string>& materials,
     if (who == "total") break;
     materials.push_back(who);
   }
+  // Content and outflow, and in newer logs the walls: 2 or 3 groups of five per material
+  // and the total.
+  const std::size_t group = q * (materials.size() + 1);
+  has_wall = columns.size() == 2 + 3 * group;
   rows.clear();
   for (std::size_t k = 0; k + columns.size() <= data.size(); k += columns.size())
     rows.emplace_back(data.begin() + std::ptrdiff_t(k), data.begin() + std::ptrdiff_t(k + columns.size()));
@@ -38,9 +43,11 @@ BudgetSeries read_budget_series(const std::vector<std::string>& checkpoints) {
     read_checkpoint_header(path, &grid);
     std::vector<std::string> names;
     std::vector<std::vector<double>> rows;
-    budget_log_of(path, names, rows);
-    if (out.materials.empty()) out.materials = names;
+    bool has_wall = false;
+    budget_log_of(path, names, rows, has_wall);
+    if (out.materials.empty()) out.materials = names, out.has_wall = has_wall;
     if (names != out.materials) throw InputError(path + ": materials differ from the run's first checkpoint");
+    if (has_wall != out.has_wall) throw InputError(path + ": budget log columns differ from the run's first checkpoint");
     out.axisymmetric = grid.axisymmetric();
     for (auto& r : rows) {
       if (r.size() != out.row_size())

@@ -16,9 +16,11 @@ struct BudgetSeries {
   std::vector<std::string> materials;     // the model's order; the total follows them
   // time, cycle, then per material and the total the five quantities in the grid, then
   // per material and the total the same five as what has left through the open sides
-  // since t = 0 (solve/multimaterial/boundary_outflow.hpp).
+  // since t = 0 (solve/multimaterial/boundary_outflow.hpp), then (logs that have them)
+  // the same five as what the walls took since t = 0.
   std::vector<std::vector<double>> rows;
   bool axisymmetric = false;              // logged integrals are per radian in r-z
+  bool has_wall = false;                  // the rows carry the wall columns
 
   // Column of quantity q of material m (m == materials.size(): the total).
   std::size_t column(std::size_t m, Quantity q) const { return 2 + m * kQuantities + std::size_t(q); }
@@ -27,7 +29,13 @@ struct BudgetSeries {
     return 2 + (materials.size() + 1 + m) * kQuantities + std::size_t(q);
   }
   double outflow(std::size_t row, std::size_t m, Quantity q) const { return rows[row][outflow_column(m, q)]; }
-  std::size_t row_size() const { return 2 + 2 * (materials.size() + 1) * kQuantities; }
+  std::size_t wall_column(std::size_t m, Quantity q) const {
+    return 2 + (2 * (materials.size() + 1) + m) * kQuantities + std::size_t(q);
+  }
+  // What the walls took (0 in a log without the wall columns).
+  double wall(std::size_t row, std::size_t m, Quantity q) const { return has_wall ? rows[row][wall_column(m, q)] : 0.0; }
+  std::size_t groups() const { return has_wall ? 3 : 2; }
+  std::size_t row_size() const { return 2 + groups() * (materials.size() + 1) * kQuantities; }
   std::size_t total() const { return materials.size(); }
 };
 
@@ -35,8 +43,9 @@ struct BudgetSeries {
 // material names, in the model's order, from the log's own column names. Reads only the
 // series, not the grid fields. The only reader of the solver's log storage: adapt it here
 // when that storage changes.
+// has_wall: the log has the wall columns.
 void budget_log_of(const std::string& checkpoint, std::vector<std::string>& materials,
-                   std::vector<std::vector<double>>& rows);
+                   std::vector<std::vector<double>>& rows, bool& has_wall);
 
 // Every step's row of a run, t = 0 first, over its checkpoints; a restarted run that logged
 // a cycle twice keeps the last row of that cycle.

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/errors.hpp"
+#include "postprocess/metrics/conservation.hpp"
 #include "postprocess/metrics/impact_1d.hpp"
 #include "postprocess/metrics/materials_budget.hpp"
 #include "postprocess/metrics/taylor.hpp"
@@ -43,6 +44,8 @@ void CaseMetrics::add_level(Json& metrics, const RunFolder& run, const RunState&
   metrics["materials"] = materials_budget_json(b);
   metrics["materials_total"] = materials_total_json(b);
   metrics["boundary_outflow"] = boundary_outflow_json(b);
+  if (b.has_wall) metrics["boundary_walls"] = boundary_walls_json(b);
+  metrics["conservation"] = conservation_json(b);
   metrics["materials_geometry"] = materials_budget_geometry(b);
   const Grid& g = final.grid();
   LevelFigures lf;

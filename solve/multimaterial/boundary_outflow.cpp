@@ -6,11 +6,17 @@
 namespace crater::multimaterial {
 
 BoundaryOutflow::BoundaryOutflow(const Grid& grid, const cese::Boundaries& bc, std::size_t materials)
-    : grid_(grid), start_(materials, Outflow{}), totals_(materials, Outflow{}) {
-  for (int k = 0; k < 4; ++k) open_[std::size_t(k)] = bc[std::size_t(k)].kind == cese::Boundary::outflow;
+    : grid_(grid), start_(materials, Outflow{}), wall_start_(materials, Outflow{}), totals_(materials, Outflow{}),
+      wall_totals_(materials, Outflow{}) {
+  for (std::size_t k = 0; k < 4; ++k) {
+    const cese::Boundary kind = bc[k].kind;
+    open_[k] = kind == cese::Boundary::outflow;
+    // The axis is a mirror too; its face has zero area in r-z, so it adds nothing.
+    wall_[k] = kind == cese::Boundary::mirror || kind == cese::Boundary::slip_wall || kind == cese::Boundary::axis;
+  }
 }
 
-Outflow BoundaryOutflow::rate(const Material& m) const {
+Outflow BoundaryOutflow::rate(const Material& m, const std::array<bool, 4>& sides) const {
   const Grid& g = grid_;
   const Physics& P = *m.physics;
   const int nc = P.components();
@@ -51,24 +57,30 @@ Outflow BoundaryOutflow::rate(const Material& m) const {
     out[4] += w * 0.5 * (U[1] * U[1] + U[2] * U[2]) / U[0] * un;
   };
   for (int j = 0; j <= g.cells[1]; ++j) {
-    if (open_[0]) add(0, 0, j);
-    if (open_[1]) add(1, g.cells[0], j);
+    if (sides[0]) add(0, 0, j);
+    if (sides[1]) add(1, g.cells[0], j);
   }
   for (int i = 0; i <= g.cells[0]; ++i) {
-    if (open_[2]) add(2, i, 0);
-    if (open_[3]) add(3, i, g.cells[1]);
+    if (sides[2]) add(2, i, 0);
+    if (sides[3]) add(3, i, g.cells[1]);
   }
   return out;
 }
 
 void BoundaryOutflow::before_march(const std::vector<Material>& mats) {
-  for (std::size_t q = 0; q < mats.size(); ++q) start_[q] = rate(mats[q]);
+  for (std::size_t q = 0; q < mats.size(); ++q) {
+    if (any_open_side()) start_[q] = rate(mats[q], open_);
+    if (any_wall_side()) wall_start_[q] = rate(mats[q], wall_);
+  }
 }
 
 void BoundaryOutflow::after_march(const std::vector<Material>& mats, double dt) {
+  auto accumulate = [dt](Outflow& total, const Outflow& start, const Outflow& end) {
+    for (std::size_t k = 0; k < end.size(); ++k) total[k] += 0.5 * (start[k] + end[k]) * dt;
+  };
   for (std::size_t q = 0; q < mats.size(); ++q) {
-    const Outflow end = rate(mats[q]);
-    for (std::size_t k = 0; k < end.size(); ++k) totals_[q][k] += 0.5 * (start_[q][k] + end[k]) * dt;
+    if (any_open_side()) accumulate(totals_[q], start_[q], rate(mats[q], open_));
+    if (any_wall_side()) accumulate(wall_totals_[q], wall_start_[q], rate(mats[q], wall_));
   }
 }
 

@@ -45,25 +45,48 @@ std::vector<MaterialBudget> budgets(const Grid& g, const std::vector<Material>& 
   return out;
 }
 
-std::vector<double> budget_row(double t, double cycle, const std::vector<MaterialBudget>& bs,
-                               const std::vector<std::array<double, 5>>& outflow) {
-  std::vector<double> row = {t, cycle};
-  for (const auto& b : bs) row.insert(row.end(), {b.mass, b.momentum_x, b.momentum_y, b.energy, b.kinetic});
+namespace {
+
+// Per material, then their sum.
+void append_with_total(std::vector<double>& row, const std::vector<std::array<double, 5>>& per_material) {
   std::array<double, 5> total{};
-  for (const auto& o : outflow) {
+  for (const auto& o : per_material) {
     row.insert(row.end(), o.begin(), o.end());
     for (std::size_t k = 0; k < o.size(); ++k) total[k] += o[k];
   }
   row.insert(row.end(), total.begin(), total.end());
+}
+
+// The per-material figures of group `group` of a row (0: content, 1: outflow, 2: walls);
+// zeros where the row has no such group (a log written before the group existed).
+std::vector<std::array<double, 5>> group_of_row(const std::vector<double>& row, std::size_t materials,
+                                                std::size_t group) {
+  std::vector<std::array<double, 5>> out(materials, std::array<double, 5>{});
+  const std::size_t start = 2 + 5 * (materials + 1) * group;
+  if (row.size() < start + 5 * materials) return out;
+  for (std::size_t q = 0; q < materials; ++q)
+    for (std::size_t k = 0; k < 5; ++k) out[q][k] = row[start + 5 * q + k];
+  return out;
+}
+
+}  // namespace
+
+std::vector<double> budget_row(double t, double cycle, const std::vector<MaterialBudget>& bs,
+                               const std::vector<std::array<double, 5>>& outflow,
+                               const std::vector<std::array<double, 5>>& wall) {
+  std::vector<double> row = {t, cycle};
+  for (const auto& b : bs) row.insert(row.end(), {b.mass, b.momentum_x, b.momentum_y, b.energy, b.kinetic});
+  append_with_total(row, outflow);
+  append_with_total(row, wall);
   return row;
 }
 
 std::vector<std::array<double, 5>> outflow_of_row(const std::vector<double>& row, std::size_t materials) {
-  std::vector<std::array<double, 5>> out(materials);
-  const std::size_t start = 2 + 5 * (materials + 1);
-  for (std::size_t q = 0; q < materials; ++q)
-    for (std::size_t k = 0; k < 5; ++k) out[q][k] = row.at(start + 5 * q + k);
-  return out;
+  return group_of_row(row, materials, 1);
+}
+
+std::vector<std::array<double, 5>> wall_of_row(const std::vector<double>& row, std::size_t materials) {
+  return group_of_row(row, materials, 2);
 }
 
 std::vector<std::string> budget_columns(const std::vector<Material>& mats) {
@@ -71,7 +94,7 @@ std::vector<std::string> budget_columns(const std::vector<Material>& mats) {
   std::vector<std::string> who;
   for (const auto& m : mats) who.push_back(m.name);
   who.push_back("total");
-  for (const char* prefix : {"", "outflow_"})
+  for (const char* prefix : {"", "outflow_", "wall_"})
     for (const auto& w : who)
       for (const char* q : {"mass", "momentum_x", "momentum_y", "energy", "kinetic"})
         c.push_back(w + "_" + prefix + q);

@@ -22,12 +22,17 @@ MaterialBudget budget_of(const Grid& g, const Material& m, const std::vector<dou
 std::vector<MaterialBudget> budgets(const Grid& g, const std::vector<Material>& mats);
 // Row of the log: time, cycle, then per material and the total: mass, momentum_x,
 // momentum_y, energy, kinetic; then per material and the total the same five as
-// outflow_<q>: what has left through the open sides since t = 0 (boundary_outflow.hpp).
+// outflow_<q>: what has left through the open sides since t = 0, then the same five as
+// wall_<q>: what the walls took since t = 0 (boundary_outflow.hpp; appended after the
+// outflow so that the older columns keep their places).
 std::vector<double> budget_row(double t, double cycle, const std::vector<MaterialBudget>& b,
-                               const std::vector<std::array<double, 5>>& outflow);
+                               const std::vector<std::array<double, 5>>& outflow,
+                               const std::vector<std::array<double, 5>>& wall);
 std::vector<std::string> budget_columns(const std::vector<Material>& mats);
-// The outflow totals of a log row (per material), the inverse of budget_row's tail.
+// The outflow and wall totals of a log row (per material), the inverse of budget_row's
+// tail; zeros where the row has no wall columns.
 std::vector<std::array<double, 5>> outflow_of_row(const std::vector<double>& row, std::size_t materials);
+std::vector<std::array<double, 5>> wall_of_row(const std::vector<double>& row, std::size_t materials);
 
 // Per-step budget rows since the last checkpoint: the checkpoint's time series
 // /series/multimaterial/budget (columns: budget_columns), so that a restart reproduces

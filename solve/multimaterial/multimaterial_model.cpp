@@ -32,9 +32,10 @@ void MultiModel::build_stages() {
   add("coupling", [this](StepContext&) { fill(); });
   if (diagnostics_) add("diagnostics: after coupling", [this](StepContext&) { diagnostics_->after_coupling(mats_); });
   add("front velocity", [this](StepContext&) { motion_.start(mats_); });
-  if (outflow_.any_open_side()) add("boundary outflow: before march", [this](StepContext&) { outflow_.before_march(mats_); });
+  const bool sides = outflow_.any_open_side() || outflow_.any_wall_side();
+  if (sides) add("boundary outflow: before march", [this](StepContext&) { outflow_.before_march(mats_); });
   add("march", [this](StepContext& c) { march(c); });
-  if (outflow_.any_open_side()) add("boundary outflow", [this](StepContext& c) { outflow_.after_march(mats_, c.dt); });
+  if (sides) add("boundary outflow", [this](StepContext& c) { outflow_.after_march(mats_, c.dt); });
   add("exchange", [this](StepContext& c) { coupling_->exchange(mats_, c.dt); });
   if (diagnostics_) add("diagnostics: after march", [this](StepContext&) { diagnostics_->after_march(mats_); });
   add("front motion", [this](StepContext& c) { motion_.advance(c.s.fronts, mats_, c.t, c.dt); });
@@ -45,7 +46,7 @@ void MultiModel::build_stages() {
   if (diagnostics_)
     add("diagnostics: after step", [this](StepContext& c) { diagnostics_->after_step(mats_, c.s.fronts, c.t + c.dt); });
   add("budgets", [this](StepContext& c) {
-    log_.append(budget_row(c.t + c.dt, double(c.s.header.cycle + 1), budgets(), outflow_.totals()));
+    log_.append(budget_row(c.t + c.dt, double(c.s.header.cycle + 1), budgets(), outflow_.totals(), outflow_.wall_totals()));
   });
   stage_seconds_.assign(stages_.size(), 0.0);
 }
@@ -114,12 +115,12 @@ void MultiModel::set_initial(RunState& s) {
   phi_valid_ = true;
   // Row 0 of the budget log: the initial state.
   log_.flushed = true;
-  log_.append(budget_row(0.0, 0.0, budgets(), outflow_.totals()));
+  log_.append(budget_row(0.0, 0.0, budgets(), outflow_.totals(), outflow_.wall_totals()));
 }
 
 void MultiModel::resume_outflow() {
   const auto rows = log_.rows();
-  if (!rows.empty()) outflow_.restore(outflow_of_row(rows.back(), mats_.size()));
+  if (!rows.empty()) outflow_.restore(outflow_of_row(rows.back(), mats_.size()), wall_of_row(rows.back(), mats_.size()));
 }
 
 void MultiModel::fill() { counts_ = coupling_->fill(mats_); }
