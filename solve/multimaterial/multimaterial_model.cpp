@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 
+#include "core/errors.hpp"
 #include "solve/scheme_setup.hpp"
 
 namespace crater::multimaterial {
@@ -145,8 +146,19 @@ void MultiModel::march(const StepContext& c) {
     m.solver->set_active_rows(std::move(rows));
     m.solver->set_time(c.t);
     m.solver->set_cycle(c.s.header.cycle);
-    m.solver->advance(c.dt);  // throws RunError naming the point, field and step
+    try {
+      m.solver->advance(c.dt);  // throws RunError naming the point, field and step
+    } catch (const RunError& e) {
+      throw RunError(std::string(e.what()) + " (" + fallback_report() + ")");
+    }
   }
+}
+
+std::string MultiModel::fallback_report() const {
+  std::string out = "positivity fallbacks so far:";
+  for (std::size_t q = 0; q < mats_.size(); ++q)
+    out += (q ? ", " : " ") + mats_[q].name + " " + std::to_string(mats_[q].solver->fallbacks());
+  return out;
 }
 
 std::vector<MaterialBudget> MultiModel::budgets() const { return multimaterial::budgets(grid_, mats_); }

@@ -65,6 +65,10 @@ class MultiModel final : public ModeModel {
   // Continues the outflow totals from the last row of the log read from a checkpoint.
   void resume_outflow();
   const BudgetLog& log() const { return log_; }
+  // "positivity fallbacks so far: <material> <n>, ...": the solution elements each
+  // material's solver reduced to constants since the model was made (a diagnostic; a
+  // restart counts from zero), said at the end of a run and in a march's failure.
+  std::string fallback_report() const;
   // Ghost vertices of the last coupling fill: in contact / free.
   long contact_vertices() const { return counts_.contact; }
   long free_vertices() const { return counts_.free; }

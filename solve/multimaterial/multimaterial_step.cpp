@@ -65,7 +65,7 @@ class MultiStepper : public Stepper {
       std::snprintf(buf, sizeof buf, "%s %s %.1f %%", k ? "," : "", names[k].c_str(), total > 0 ? 100.0 * sec[k] / total : 0.0);
       out += buf;
     }
-    return out + "\n";
+    return out + "\n  " + model_->fallback_report() + "\n";
   }
 
  private:
