@@ -5,14 +5,22 @@
 #include <limits>
 #include <string>
 
+#include "postprocess/metrics/materials_budget.hpp"
+
 namespace crater {
 
 namespace {
 
+// Mass and energy: the initial content. Momentum: the largest the materials hold during
+// the run (in planar runs, of the vector, so that a component that starts and stays near
+// zero is measured against the motion there is).
 double scale_of(const BudgetSeries& b, std::size_t m, BudgetSeries::Quantity q) {
   if (q == BudgetSeries::mass || q == BudgetSeries::energy) return std::fabs(b.at(0, m, q));
   double s = 0;
-  for (std::size_t k = 0; k < b.rows.size(); ++k) s = std::max(s, std::fabs(b.at(k, m, q)));
+  for (std::size_t k = 0; k < b.rows.size(); ++k) {
+    const double py = b.at(k, m, BudgetSeries::momentum_y);
+    s = std::max(s, b.axisymmetric ? std::fabs(py) : std::hypot(b.at(k, m, BudgetSeries::momentum_x), py));
+  }
   return s;
 }
 
@@ -51,7 +59,7 @@ Json conservation_json(const BudgetSeries& b) {
     j[f.key] = number_or_null(conservation_error_pct(b, last, b.total(), f));
     j[std::string(f.key) + "_max_abs"] = number_or_null(std::fabs(worst));
   }
-  j["momentum_scale_kg_m_s"] = (b.axisymmetric ? 2.0 * M_PI : 1.0) * scale_of(b, b.total(), BudgetSeries::momentum_y);
+  j["momentum_scale_kg_m_s"] = whole_body_factor(b) * scale_of(b, b.total(), BudgetSeries::momentum_y);
   j["walls_counted"] = b.has_wall;
   Json per = Json::object();
   const ConservationFigure mass = conservation_figures(b)[0];

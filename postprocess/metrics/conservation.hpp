@@ -5,8 +5,8 @@
 //   mass_pct, energy_pct: of the initial mass and |total energy|;
 //   momentum_z_pct (the second axis; planar runs add momentum_x_pct, the first): of the
 //     largest |momentum| the materials hold during the run (a run may start at rest, and
-//     an impact hands its momentum to the walls). The r momentum of an r-z run has the
-//     hoop source and is no conserved figure.
+//     an impact hands its momentum to the walls; planar: of the momentum vector). The r
+//     momentum of an r-z run has the hoop source and is no conserved figure.
 // The energy and momentum only for the total: the materials exchange both at contacts.
 #include <vector>
 

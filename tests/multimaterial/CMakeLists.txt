@@ -19,6 +19,7 @@ mm_test(taylor_coarse taylor ${CMAKE_CURRENT_SOURCE_DIR})
 mm_test(side_wall side_wall ${CMAKE_CURRENT_SOURCE_DIR})
 mm_test(friction friction ${CMAKE_CURRENT_SOURCE_DIR})
 mm_test(outflow outflow ${CMAKE_CURRENT_SOURCE_DIR})
+mm_test(wall_impulse walls ${CMAKE_CURRENT_SOURCE_DIR})
 mm_test(restart_bit_for_bit restart ${PROJECT_SOURCE_DIR}/tests/pipeline)
 # The ParaView files of taylor_coarse's run, read back by VTK: the per-material physical
 # arrays, NaN outside the body, plausible von Mises, the CE/SE unknowns only with --raw.
@@ -30,3 +31,8 @@ set_tests_properties(multimaterial.taylor_coarse PROPERTIES FIXTURES_SETUP mm_ta
 set_tests_properties(multimaterial.taylor_paraview PROPERTIES FIXTURES_REQUIRED mm_taylor_run
                      ENVIRONMENT "OMP_WAIT_POLICY=passive;OMP_NUM_THREADS=2")
 mm_test(material_labels labels ${CMAKE_CURRENT_SOURCE_DIR})
+# make impact-map's script on two cells of the map (0.1 and 6 km/s, CFL 0.5, 0.8 mm, 1 us).
+add_test(NAME multimaterial.impact_map_smoke
+         COMMAND bash -c "rm -rf '${MM_OUT}/impact_map' && ${SYSTEM_PYTHON} ${PROJECT_SOURCE_DIR}/pipelines/impact-map/map.py --bin ${CRATER_BIN} --out ${MM_OUT}/impact_map --speeds 0.1 6 --cfls 0.5 --pairs al --cell-size 0.8 --end-time 1 --jobs 2 && ${SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_impact_map.py ${MM_OUT}/impact_map")
+set_tests_properties(multimaterial.impact_map_smoke PROPERTIES ENVIRONMENT "OMP_WAIT_POLICY=passive;OMP_NUM_THREADS=1"
+                     TIMEOUT 120)

@@ -29,3 +29,9 @@ set_tests_properties(pipeline.translate_stages pipeline.translate_products pipel
 add_test(NAME pipeline.readme_scene_valid
          COMMAND ${SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/readme_scene.py
                  ${PROJECT_SOURCE_DIR}/README.md ${CRATER_BIN}/crater-pre)
+
+# Values beyond the material models' range (melt, Johnson-Cook reference temperature, the
+# EOS's calibrated speed): a warning line each from crater-pre and --check, exit 0.
+add_test(NAME pipeline.pre_range_warnings
+         COMMAND ${SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/range_warnings.py ${CRATER_BIN}/crater-pre
+                 ${PROJECT_SOURCE_DIR}/tests/bad_input/good_multimaterial.toml ${CMAKE_CURRENT_BINARY_DIR}/range_warnings)
