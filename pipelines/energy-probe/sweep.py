@@ -62,10 +62,14 @@ def run_one(bin_dir, out, extra_sets, geometry, n, f):
     e, m = b["total_energy_j"], b["total_mass_kg"]
     lv = json.load(open(os.path.join(post, "summary.json")))["levels"][0]
     steps, wall = lv["steps"], lv["wall_s"]
+    c = lv["metrics"]["conservation"]
     out = {"geometry": geometry, "cells": [n, n * 26 // 10], "offset": f, "radius_mm": radius,
            "energy_change_pct": float(100 * (e[-1] / e[0] - 1)),
            "energy_change_max_pct": float(100 * max(abs(x / e[0] - 1) for x in e)),
-           "mass_change_pct": float(100 * (m[-1] / m[0] - 1)), "steps": steps, "wall_s": wall}
+           "mass_change_pct": float(100 * (m[-1] / m[0] - 1)), "steps": steps, "wall_s": wall,
+           # The conservation errors, with what left through the open sides and what the
+           # wall took (crater-post's metrics.conservation).
+           "conservation": {k: c[k] for k in ("mass_pct", "energy_pct", "momentum_z_pct", "energy_pct_max_abs")}}
     if "tubecu_momentum_z_kg_m_s" in b:
         # Frictionless slip: the tube's axial momentum, as a share of the rod's at impact.
         out["tube_axial_momentum_max_pct"] = float(
@@ -99,15 +103,20 @@ def main():
                   "energy_change_mean_pct": sum(de) / len(de), "energy_change_min_pct": min(de),
                   "energy_change_max_pct": max(de),
                   "mass_change_max_pct": max(abs(r["mass_change_pct"]) for r in rs),
+                  "conservation_max_abs_pct": {k: max(abs(r["conservation"][k]) for r in rs)
+                                               for k in ("mass_pct", "energy_pct", "momentum_z_pct")},
                   "wall_s": sum(r["wall_s"] for r in rs), "runs": rs}
             drag = ""
             if "tube_axial_momentum_max_pct" in rs[0]:
                 lv["tube_axial_momentum_max_pct"] = max(r["tube_axial_momentum_max_pct"] for r in rs)
                 drag = "  tube axial momentum up to %.1f %% of the rod's" % lv["tube_axial_momentum_max_pct"]
             levels.append(lv)
-            lines.append("%-7s %3dx%-3d mean %+.2f  min %+.2f  max %+.2f  (%s)  max |mass| %.4f %%%s" % (
-                g, lv["cells"][0], lv["cells"][1], lv["energy_change_mean_pct"], lv["energy_change_min_pct"],
-                lv["energy_change_max_pct"], " ".join("%+.2f" % x for x in de), lv["mass_change_max_pct"], drag))
+            cm = lv["conservation_max_abs_pct"]
+            lines.append("%-7s %3dx%-3d mean %+.2f  min %+.2f  max %+.2f  (%s)  max |mass| %.4f %%%s"
+                         "  conservation error (largest |end| over the offsets): mass %.4f, energy %.3f, momentum_z %.3f %%"
+                         % (g, lv["cells"][0], lv["cells"][1], lv["energy_change_mean_pct"], lv["energy_change_min_pct"],
+                            lv["energy_change_max_pct"], " ".join("%+.2f" % x for x in de), lv["mass_change_max_pct"],
+                            drag, cm["mass_pct"], cm["energy_pct"], cm["momentum_z_pct"]))
     with open(os.path.join(a.out, "summary.json"), "w") as s:
         json.dump({"case": "energy-probe", "offsets": OFFSETS, "levels": levels}, s, indent=2)
     with open(os.path.join(a.out, "levels.csv"), "w") as s:
