@@ -111,7 +111,7 @@ def draw(path, runs, pairs, speeds, cfls):
             e = r.get("energy_pct")
             text = ("dE %+.2g%%" % e) if isinstance(e, float) and math.isfinite(e) else "dE -"
             if not r.get("finished"):
-                text = "exit %s\n%s" % (r.get("exit_code"), text)
+                text = "exit %s, t %s us\n%s" % (r.get("exit_code"), value(r.get("reached_time_us")), text)
             fb = r.get("positivity_fallbacks")
             if fb not in ("", None):
                 text += "\nfb %s" % fb
@@ -124,7 +124,8 @@ def draw(path, runs, pairs, speeds, cfls):
         ax.set_ylabel("CFL")
         ax.set_title("%s sphere on al1100 plate" % ("al1100" if pair == "al" else "glass-density (al1100-like)"),
                      fontsize=9)
-    fig.suptitle("impact map: green finished, red stopped; dE: energy conservation error; fb: positivity fallbacks",
+    fig.suptitle("impact map: green finished, red stopped (t: its last checkpoint); dE: energy conservation error "
+                 "(stopped runs: to their last checkpoint); fb: positivity fallbacks",
                  fontsize=8)
     fig.tight_layout()
     fig.savefig(path, dpi=130)

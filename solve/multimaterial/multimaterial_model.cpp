@@ -47,7 +47,8 @@ void MultiModel::build_stages() {
   if (diagnostics_)
     add("diagnostics: after step", [this](StepContext& c) { diagnostics_->after_step(mats_, c.s.fronts, c.t + c.dt); });
   add("budgets", [this](StepContext& c) {
-    log_.append(budget_row(c.t + c.dt, double(c.s.header.cycle + 1), budgets(), outflow_.totals(), outflow_.wall_totals()));
+    log_.append(
+        budget_row(c.t + c.dt, double(c.s.header.cycle + 1), budgets(), outflow_.totals(), outflow_.wall_totals()));
   });
   stage_seconds_.assign(stages_.size(), 0.0);
 }
