@@ -47,9 +47,12 @@ def main():
         b = {k: [float(x) for x in v] for k, v in read_csv(os.path.join(out, "budget.csv")).items()}
         t = [x * 1e6 for x in b["time_s"]]
         fig2, ax2 = plt.subplots(figsize=(7, 3.5))
-        for col in [c for c in b if c.endswith("_mass_kg")]:
+        # The content columns (the outflow and wall ones start at zero).
+        for col in [c for c in b if c.endswith("_mass_kg") and "_outflow_" not in c and "_wall_" not in c]:
             ax2.plot(t, [100 * (v / b[col][0] - 1) for v in b[col]], label=col[:-len("_kg")])
         ax2.plot(t, [100 * (v / b["total_energy_j"][0] - 1) for v in b["total_energy_j"]], label="total energy")
+        if "error_energy_pct" in b:  # with what left and what the walls took
+            ax2.plot(t, b["error_energy_pct"], "k--", label="energy conservation error")
         ax2.set_xlabel("t (us)")
         ax2.set_ylabel("change (%)")
         ax2.legend()
