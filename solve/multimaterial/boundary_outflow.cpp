@@ -11,8 +11,8 @@ BoundaryOutflow::BoundaryOutflow(const Grid& grid, const cese::Boundaries& bc, s
   for (std::size_t k = 0; k < 4; ++k) {
     const cese::Boundary kind = bc[k].kind;
     open_[k] = kind == cese::Boundary::outflow;
-    // The axis is a mirror too; its face has zero area in r-z, so it adds nothing.
-    wall_[k] = kind == cese::Boundary::mirror || kind == cese::Boundary::slip_wall || kind == cese::Boundary::axis;
+    // The r = 0 axis is a mirror too, but its face has no area: it passes nothing.
+    wall_[k] = kind == cese::Boundary::mirror || kind == cese::Boundary::slip_wall;
   }
 }
 

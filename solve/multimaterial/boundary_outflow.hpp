@@ -1,7 +1,7 @@
 #pragma once
 // Stage "boundary outflow": what each material carries out of the grid through its open
-// sides (outflow) and what it hands to the walls (mirror-type sides: a wall, a symmetry
-// plane; the r = 0 axis has no face, periodic sides pass nothing), so that a budget
+// sides (outflow) and what it hands to the walls (a wall, a symmetry plane; the r = 0
+// axis has no face and periodic sides pass nothing), so that a budget
 // closes: content(t) + outflow(t) + wall(t) = content(0) up to the scheme's error, which
 // is then the residual a report quotes. Through an open side the material leaves; on a
 // wall the normal velocity vanishes, so its mass and energy terms measure how far the
