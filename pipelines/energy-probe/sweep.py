@@ -10,7 +10,7 @@ straddle it), so each resolution runs the rod with its radius at four offsets,
 (k + f) h for f = 1/8, 3/8, 5/8, 7/8, and reports the mean, the smallest and the largest
 change. Writes runs/energy-probe/summary.json, levels.csv and summary.txt.
 
-usage: sweep.py --bin BIN --out DIR [--levels 20 40 80] [--set KEY=VALUE ...]
+usage: sweep.py --bin BIN --out DIR [--levels 20 40 80] [--geometries rz planar contact] [--set KEY=VALUE ...]
 (--set: scene overrides given to crater-pre after the sweep's own, see crater-pre --help)
 """
 import argparse
@@ -82,12 +82,13 @@ def main():
     ap.add_argument("--bin", required=True)
     ap.add_argument("--out", required=True)
     ap.add_argument("--levels", type=int, nargs="+", default=[20, 40, 80])
+    ap.add_argument("--geometries", nargs="+", default=list(GEOMETRIES), choices=list(GEOMETRIES))
     ap.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
     ap.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
                     help="a scene override for crater-pre (repeatable)")
     a = ap.parse_args()
     os.makedirs(a.out, exist_ok=True)
-    jobs = [(g, n, f) for g in GEOMETRIES for n in a.levels for f in OFFSETS]
+    jobs = [(g, n, f) for g in a.geometries for n in a.levels for f in OFFSETS]
     # Largest first, so that the pool ends together.
     jobs.sort(key=lambda j: -j[1])
     with cf.ThreadPoolExecutor(a.jobs) as pool:
@@ -95,7 +96,7 @@ def main():
     levels = []
     lines = ["energy probe: elastic copper rod, 20 m/s, 30 us; energy change %, offsets f = "
              + ", ".join("%g" % f for f in OFFSETS)]
-    for g in GEOMETRIES:
+    for g in a.geometries:
         for n in a.levels:
             rs = sorted((r for r in runs if r["geometry"] == g and r["cells"][0] == n), key=lambda r: r["offset"])
             de = [r["energy_change_pct"] for r in rs]
