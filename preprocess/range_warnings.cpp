@@ -81,8 +81,8 @@ std::vector<std::string> range_warnings(const Scene& scene) {
                     ".strength.reference_temperature): its thermal softening is fitted from there up");
     const double speed = std::hypot(body.velocity[0], body.velocity[1]);
     if (r.speed > 0 && speed > r.speed)
-      out.push_back(who + "speed " + number(speed) + " m/s beyond the EOS's calibration: particle velocities up to " +
-                    number(r.speed) + " m/s (" + r.speed_source + ")");
+      out.push_back(who + "speed " + number(speed) + " m/s (at most the particle velocity an impact drives) beyond the " +
+                    "EOS's calibration, particle velocities up to " + number(r.speed) + " m/s (" + r.speed_source + ")");
   }
   return out;
 }
