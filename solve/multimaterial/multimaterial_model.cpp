@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 
+#include "core/errors.hpp"
 #include "solve/scheme_setup.hpp"
 
 namespace crater::multimaterial {
@@ -38,9 +39,10 @@ void MultiModel::build_stages() {
   add("coupling", [this](StepContext&) { fill(); });
   if (diagnostics_) add("diagnostics: after coupling", [this](StepContext&) { diagnostics_->after_coupling(mats_); });
   add("front velocity", [this](StepContext&) { motion_.start(mats_); });
-  if (outflow_.any_open_side()) add("boundary outflow: before march", [this](StepContext&) { outflow_.before_march(mats_); });
+  const bool sides = outflow_.any_open_side() || outflow_.any_wall_side();
+  if (sides) add("boundary outflow: before march", [this](StepContext&) { outflow_.before_march(mats_); });
   add("march", [this](StepContext& c) { march(c); });
-  if (outflow_.any_open_side()) add("boundary outflow", [this](StepContext& c) { outflow_.after_march(mats_, c.dt); });
+  if (sides) add("boundary outflow", [this](StepContext& c) { outflow_.after_march(mats_, c.dt); });
   add("exchange", [this](StepContext& c) { coupling_->exchange(mats_, c.dt); });
   if (diagnostics_) add("diagnostics: after march", [this](StepContext&) { diagnostics_->after_march(mats_); });
   add("front motion", [this](StepContext& c) { motion_.advance(c.s.fronts, mats_, c.t, c.dt); });
@@ -62,7 +64,8 @@ void MultiModel::build_stages() {
   if (diagnostics_)
     add("diagnostics: after step", [this](StepContext& c) { diagnostics_->after_step(mats_, c.s.fronts, c.t + c.dt); });
   add("budgets", [this](StepContext& c) {
-    log_.append(budget_row(c.t + c.dt, double(c.s.header.cycle + 1), budgets(), outflow_.totals()));
+    log_.append(
+        budget_row(c.t + c.dt, double(c.s.header.cycle + 1), budgets(), outflow_.totals(), outflow_.wall_totals()));
   });
   stage_seconds_.assign(stages_.size(), 0.0);
 }
@@ -131,12 +134,12 @@ void MultiModel::set_initial(RunState& s) {
   phi_valid_ = true;
   // Row 0 of the budget log: the initial state.
   log_.flushed = true;
-  log_.append(budget_row(0.0, 0.0, budgets(), outflow_.totals()));
+  log_.append(budget_row(0.0, 0.0, budgets(), outflow_.totals(), outflow_.wall_totals()));
 }
 
 void MultiModel::resume_outflow() {
   const auto rows = log_.rows();
-  if (!rows.empty()) outflow_.restore(outflow_of_row(rows.back(), mats_.size()));
+  if (!rows.empty()) outflow_.restore(outflow_of_row(rows.back(), mats_.size()), wall_of_row(rows.back(), mats_.size()));
 }
 
 void MultiModel::fill() {
@@ -165,8 +168,19 @@ void MultiModel::march(const StepContext& c) {
     m.solver->set_active_rows(std::move(rows));
     m.solver->set_time(c.t);
     m.solver->set_cycle(c.s.header.cycle);
-    m.solver->advance(c.dt);  // throws RunError naming the point, field and step
+    try {
+      m.solver->advance(c.dt);  // throws RunError naming the point, field and step
+    } catch (const RunError& e) {
+      throw RunError(std::string(e.what()) + " (" + fallback_report() + ")");
+    }
   }
+}
+
+std::string MultiModel::fallback_report() const {
+  std::string out = "positivity fallbacks so far:";
+  for (std::size_t q = 0; q < mats_.size(); ++q)
+    out += (q ? ", " : " ") + mats_[q].name + " " + std::to_string(mats_[q].solver->fallbacks());
+  return out;
 }
 
 std::vector<MaterialBudget> MultiModel::budgets() const { return multimaterial::budgets(grid_, mats_); }
