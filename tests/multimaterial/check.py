@@ -108,6 +108,19 @@ elif what == "friction":
     d0, d1 = drag(path), drag(sys.argv[3])
     need(d0 < FRICTIONLESS_DRAG, "frictionless: the tube takes %.2f %% of the rod's momentum (< %g)" % (d0, FRICTIONLESS_DRAG))
     need(d1 > FRICTION_DRAG, "mu = 0.3: the rod drags the tube, %.2f %% of its momentum (> %g)" % (d1, FRICTION_DRAG))
+elif what == "correction":
+    def drift(post):
+        b, _ = budget(post)  # content columns: the correction holds content + held back
+        m, e = b["total_mass_kg"], b["total_energy_j"]
+        return np.max(np.abs(m / m[0] - 1)), np.max(np.abs(e / e[0] - 1))
+    m0, e0 = drift(path)
+    for name, post in (("frictionless", sys.argv[3]), ("mu = 0.3", sys.argv[4])):
+        m1, e1 = drift(post)
+        # Measured at 20 x 52: mass 1.7e-6 / 1.8e-6, energy 3.0e-3 / 1.9e-3 (what the
+        # internal-energy floor holds back at this coarse level; at 40 x 104 for 10 us the
+        # held-back energy is 2e-19 J and the drift 0.0000 %), against 1.72 % without.
+        need(m1 < 1e-5 and e1 < 5e-3, "%s with the correction: mass %.1e, energy %.1e along the way" % (name, m1, e1))
+    need(e0 > 1e-2, "without it the energy drifts: %.2f %%" % (100 * e0))
 elif what == "labels":
     # The bodies of two_bodies.toml: a plate r < 8 mm, 2 < z < 6 mm of steel (7850 kg/m3),
     # listed first, and a cylinder r < 2 mm, 9 < z < 15 mm of "arne" (7800 kg/m3).
