@@ -6,6 +6,7 @@
 #include "core/errors.hpp"
 #include "postprocess/metrics/impact_1d.hpp"
 #include "postprocess/metrics/materials_budget.hpp"
+#include "postprocess/metrics/spall_1d.hpp"
 #include "postprocess/metrics/taylor.hpp"
 #include "postprocess/metrics/wilkins_free.hpp"
 #include "postprocess/metrics/wilkins_reference.hpp"
@@ -24,7 +25,7 @@ void compare_with_reference(MetricList& m, const CaseReference& r) {
 }  // namespace
 
 const std::vector<std::string>& metrics_families() {
-  static const std::vector<std::string> f = {"taylor", "impact-1d", "wilkins-free"};
+  static const std::vector<std::string> f = {"taylor", "impact-1d", "wilkins-free", "spall-1d"};
   return f;
 }
 
@@ -59,6 +60,9 @@ void CaseMetrics::add_level(Json& metrics, const RunFolder& run, const RunState&
   } else if (request_.family == "wilkins-free") {
     lf.figures = wilkins_free_metrics(run, out_);  // the finest level's files stay
     case_reference_ = wilkins_free_reference(final.scene);
+  } else if (request_.family == "spall-1d") {
+    lf.figures = spall_1d_metrics(run, out_);
+    case_reference_ = spall_1d_reference(final.scene);
   }
   compare_with_reference(lf.figures, reference_);
   lf.figures.into(metrics);
@@ -72,7 +76,12 @@ void CaseMetrics::finish(Json& summary) const {
     summary["convergence"] = convergence_json(
         levels_, {"final_length_mm", "footprint_diameter_mm", "mass_change_end_pct", "energy_change_end_pct"});
   }
-  if (request_.family == "impact-1d" || request_.family == "wilkins-free") summary["reference"] = case_reference_;
+  if (request_.family == "spall-1d")
+    summary["convergence"] = convergence_json(
+        levels_, {"spall_plane_depth_mm", "first_failure_time_s", "peak_porosity", "free_surface_peak_m_s",
+                  "pullback_m_s", "spall_strength_gpa", "peak_tension_sigma_zz_gpa"});
+  if (request_.family == "impact-1d" || request_.family == "wilkins-free" || request_.family == "spall-1d")
+    summary["reference"] = case_reference_;
   for (const auto& [key, value] : reference_.top_level) summary[key] = value;
   if (!finest_.rows.empty()) write_budget_csv(out_ + "/budget.csv", finest_);
 }

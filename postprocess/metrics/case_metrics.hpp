@@ -11,6 +11,9 @@
 //   wilkins-free  the free-face Wilkins flyer plate (postprocess/metrics/wilkins_free.hpp):
 //            wave speeds, plateaus, HEL, release arrival, the rear free-surface velocity
 //            history; free_surface*.csv, profile.csv, xt.csv.
+//   spall-1d  plate-impact spall with void growth (postprocess/metrics/spall_1d.hpp): the
+//            spall plane, first failure, peak porosity, the rear free-surface velocity's
+//            pull-back and spall strength, the peak tension; the convergence table.
 // A --reference FILE.toml adds the comparison with measured figures (reference_file.hpp).
 // Level by level, coarse to fine; finish() writes what spans the levels and the finest
 // level's budget.csv.

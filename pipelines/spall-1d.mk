@@ -1,0 +1,48 @@
+# make spall-1d: plate-impact spall. An Al 1100 flyer strikes an Al 1100 target at rest,
+# free faces, 1D strain along z in r-z, multimaterial mode (pipelines/spall-1d/spall-1d.toml);
+# the target's voids grow (void growth) where the releases from both free faces meet.
+# Stage by stage at SPALL1D_LEVELS cells per mm (h = 0.1 ... 0.0125 mm), and beside it the
+# same impact with the target's voids off (no-damage/): crater-post --metrics spall-1d
+# measures the spall plane, first failure, peak porosity, the rear free-surface velocity's
+# pull-back and spall strength, and the tension that the voids relieve;
+# pipelines/spall-1d/spall_1d.py draws and tabulates. Variables:
+#   SPALL1D_FLYER_MM (2), SPALL1D_TARGET_MM (6), SPALL1D_SPEED (m/s, 800), SPALL1D_LEVELS,
+#   SPALL1D_DIR (runs/spall-1d), SET (crater-pre overrides after the pipeline's own).
+# Writes $(SPALL1D_DIR)/{summary.json,free_surface*.csv,porosity*.csv,*.png} and
+# $(SPALL1D_DIR)/no-damage/summary.json.
+SPALL1D_SCENE := pipelines/spall-1d/spall-1d.toml
+SPALL1D_FLYER_MM ?= 2
+SPALL1D_TARGET_MM ?= 6
+SPALL1D_SPEED ?= 800
+SPALL1D_LEVELS ?= 10 20 40 80
+SPALL1D_DIR ?= $(RUNS)/spall-1d
+SPALL1D_PRE = bash pipelines/spall-1d/pre.sh $(BIN)
+SPALL1D_ARGS = $(SPALL1D_FLYER_MM) $(SPALL1D_TARGET_MM) $(SPALL1D_SPEED)
+
+.PHONY: spall-1d
+spall-1d: $(SPALL1D_DIR)/summary.json
+
+# The geometry, speed and SET of the runs: rewritten only when one of them changes, so
+# that a change redoes the runs.
+$(SPALL1D_DIR)/params.txt: FORCE
+	@mkdir -p $(@D); printf '%s\n' '$(SPALL1D_ARGS) $(subst ','\'',$(SET))' | cmp -s - $@ || \
+	  printf '%s\n' '$(SPALL1D_ARGS) $(subst ','\'',$(SET))' > $@
+
+# Stage 1: a level's initial checkpoint (c<cells per mm>), with voids and without.
+$(SPALL1D_DIR)/c%/0000.h5: $(SPALL1D_SCENE) $(SPALL1D_DIR)/params.txt
+	@$(SPALL1D_PRE) $(@D) $(SPALL1D_ARGS) $* $(SET)
+$(SPALL1D_DIR)/no-damage/c%/0000.h5: $(SPALL1D_SCENE) $(SPALL1D_DIR)/params.txt
+	@$(SPALL1D_PRE) $(@D) $(SPALL1D_ARGS) $* --set materials.al_target.damage.enabled=false $(SET)
+
+$(SPALL1D_DIR)/%/done: $(SPALL1D_DIR)/%/0000.h5
+	@last=$$(ls $(@D)/[0-9]*.h5 | sort | tail -n 1); \
+	  $(BIN)/crater-solve $$last -q && touch $@
+
+$(SPALL1D_DIR)/no-damage/summary.json: $(foreach n,$(SPALL1D_LEVELS),$(SPALL1D_DIR)/no-damage/c$(n)/done)
+	@$(BIN)/crater-post $(foreach n,$(SPALL1D_LEVELS),$(SPALL1D_DIR)/no-damage/c$(n)) -o $(@D) --case spall-1d-no-damage \
+	  --metrics spall-1d -q --no-plot --no-vtk
+
+$(SPALL1D_DIR)/summary.json: $(foreach n,$(SPALL1D_LEVELS),$(SPALL1D_DIR)/c$(n)/done) $(SPALL1D_DIR)/no-damage/summary.json
+	@$(BIN)/crater-post $(foreach n,$(SPALL1D_LEVELS),$(SPALL1D_DIR)/c$(n)) -o $(SPALL1D_DIR) --case spall-1d \
+	  --metrics spall-1d -q --no-plot
+	@$(PY) pipelines/spall-1d/spall_1d.py $(SPALL1D_DIR)
