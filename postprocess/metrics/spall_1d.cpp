@@ -20,7 +20,7 @@ namespace {
 
 const double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kPullBackDrop = 0.05;  // the minimum counts once the velocity fell 5 % of the peak
-constexpr double kOnsetFactor = 2.0;    // growth has started where xi > 2 xi0
+constexpr double kOnsetFactor = 10.0;   // growth has started where xi > 10 xi0 (a transient of 2.5 xi0 at the rear face as the shock reflects is not the spall)
 
 // The target's material as the metrics read it: its EOS, the yield at rest (for the exact
 // two-wave states) and the void growth's xi0, xi_c where it has one.

@@ -8,7 +8,7 @@
 //     where it reaches the critical porosity (the first failure) and where: the spall plane
 //     (the middle of the nodes at xi_c then), its depth as the Lagrangian (mass) depth
 //     from the rear face, int rho/rho0 dz, and as the current distance; where the growth
-//     starts (xi first above 2 xi0);
+//     starts (xi first above 10 xi0);
 //   * the rear free-surface velocity (d/dt of the rear front): peak, the first minimum
 //     after it (the pull-back minimum: the velocity has fallen by 5 % of the peak, and
 //     falls no further), the pull-back dU = peak - minimum, whether the velocity rises

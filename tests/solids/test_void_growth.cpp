@@ -272,6 +272,28 @@ TEST(VoidGrowth, RegistryCarriesXiOnlyWhenEnabled) {
   }
 }
 
+// Model only what is needed: the materials that do not grow voids carry no xi, whatever
+// else they model (copper: no damage table; Weldox 460E: cumulative damage D; the library's
+// al1100 names void growth but leaves it off), and their components are those of the dense
+// solid, so enabling voids adds exactly one.
+TEST(VoidGrowth, MaterialsWithoutVoidsCarryNoPorosity) {
+  for (const char* entry : {"ofhc_copper", "weldox460e", "al1100"}) {
+    const auto m = parse_material_models("m", library_material_text(entry));
+    EXPECT_FALSE(m.void_model) << entry;
+    EXPECT_FALSE(m.layout.porosity) << entry;
+    EXPECT_EQ(m.layout.xi, -1) << entry;
+    for (const auto& n : m.layout.conserved_names()) EXPECT_NE(n, "xi") << entry;
+    auto phys = make_physics(m);
+    const auto* solid = dynamic_cast<const Solid<MieGruneisen>*>(phys.get());
+    ASSERT_TRUE(solid) << entry;
+    EXPECT_FALSE(solid->voids()) << entry;
+    EXPECT_EQ(phys->components(), m.layout.n) << entry;
+  }
+  const auto w = parse_material_models("w", library_material_text("weldox460e"));
+  EXPECT_TRUE(w.layout.damage);
+  EXPECT_GE(w.layout.D, 0);
+}
+
 namespace {
 std::string vg_error(const std::string& damage, const std::string& strength =
                                                     "[strength]\nmodel = 'johnson_cook_power'\nA = 150e6\nB = 170e6\nn = 0.34\nc = 0.015\nm = 1.03\nreference_rate = 1.0\n") {
