@@ -238,13 +238,29 @@ MetricList spall_1d_metrics(const RunFolder& run, const std::string& out_dir) {
         if (c.xi[j] >= sm.xic) sd += c.depth[j], sz += c.z[j], lo = std::min(lo, c.depth[j]), hi = std::max(hi, c.depth[j]), ++cnt;
       d = sd / cnt, zs = sz / cnt, dcur = zs - c.rear, width = hi - lo;
     }
+    // Where xi peaks in the last checkpoint before the first failure, to a fraction of a
+    // cell: the vertex of the parabola through log xi at the largest node and its two
+    // neighbours (the nodes at xi_c are capped there, so the failed checkpoint has no peak).
+    double d_peak = kNaN;
+    if (kf < n && kf > 0) {
+      const auto& c = cols[kf - 1];
+      const std::size_t j = std::size_t(std::max_element(c.xi.begin(), c.xi.end()) - c.xi.begin());
+      d_peak = c.depth[j];
+      if (j > 0 && j + 1 < c.xi.size() && c.xi[j - 1] > 0 && c.xi[j + 1] > 0) {
+        const double ym = std::log(c.xi[j - 1]), y0 = std::log(c.xi[j]), yp = std::log(c.xi[j + 1]);
+        const double curv = ym - 2 * y0 + yp;
+        const double off = curv < 0 ? std::clamp(0.5 * (ym - yp) / curv, -0.5, 0.5) : 0.0;
+        d_peak = off >= 0 ? c.depth[j] + off * (c.depth[j + 1] - c.depth[j]) : c.depth[j] + off * (c.depth[j] - c.depth[j - 1]);
+      }
+    }
     m.add("first_failure_time_s", kf < n ? times[kf] : kNaN);
-    m.add("spall_plane_depth_mm", 1e3 * d);
+    m.add("spall_plane_depth_mm", 1e3 * d_peak);
+    m.add("spall_plane_failed_nodes_depth_mm", 1e3 * d);
     m.add("spall_plane_depth_current_mm", 1e3 * dcur);
     m.add("spall_plane_z_mm", 1e3 * zs);
     m.add("failed_zone_width_at_first_failure_mm", 1e3 * width);
-    m.add("spall_plane_minus_acoustic_pct_of_flyer", 100 * (d - geo.F) / geo.F);
-    m.add("spall_plane_minus_crossing_pct_of_flyer", 100 * (d - cross.depth) / geo.F);
+    m.add("spall_plane_minus_acoustic_pct_of_flyer", 100 * (d_peak - geo.F) / geo.F);
+    m.add("spall_plane_minus_crossing_pct_of_flyer", 100 * (d_peak - cross.depth) / geo.F);
     double d_end = kNaN, z_end = kNaN;
     at_peak(n - 1, d_end, z_end);
     m.add("porosity_peak_depth_at_end_mm", 1e3 * d_end);

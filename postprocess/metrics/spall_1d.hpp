@@ -5,10 +5,11 @@
 // meet (void growth, solve/materials/damage/void_growth.hpp). Per level (times from the
 // impact; depths from the target's rear face):
 //   * the porosity xi along the axis in every checkpoint: its peak, the first checkpoint
-//     where it reaches the critical porosity (the first failure) and where: the spall plane
-//     (the middle of the nodes at xi_c then), its depth as the Lagrangian (mass) depth
-//     from the rear face, int rho/rho0 dz, and as the current distance; where the growth
-//     starts (xi first above 10 xi0);
+//     where it reaches the critical porosity (the first failure) and where: the spall plane,
+//     where xi peaks in the last checkpoint before (to a fraction of a cell, the vertex of
+//     a parabola through log xi), and the middle of the nodes at xi_c at the failure; depths
+//     are Lagrangian (mass) depths from the rear face, int rho/rho0 dz (the current
+//     distance beside); where the growth starts (xi first above 10 xi0);
 //   * the rear free-surface velocity (d/dt of the rear front): peak, the first minimum
 //     after it (the pull-back minimum: the velocity has fallen by 5 % of the peak, and
 //     falls no further), the pull-back dU = peak - minimum, whether the velocity rises

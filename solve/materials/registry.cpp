@@ -11,10 +11,12 @@
 #include "core/errors.hpp"
 #include "core/suggest.hpp"
 #include "solve/materials/damage/cumulative.hpp"
+#include "solve/materials/damage/jh2_damage.hpp"
 #include "solve/materials/eos/ideal_gas.hpp"
 #include "solve/materials/eos/mie_gruneisen.hpp"
 #include "solve/materials/eos/polynomial.hpp"
 #include "solve/materials/params.hpp"
+#include "solve/materials/strength/jh2.hpp"
 #include "solve/materials/strength/johnson_cook.hpp"
 #include "solve/materials/strength/linear_hardening.hpp"
 #include "solve/materials/strength/perfectly_plastic.hpp"
@@ -30,8 +32,9 @@ struct Props {
 };
 
 using EosFactory = std::function<std::shared_ptr<const Physics>(const MaterialModels&, Params&)>;
-using StrengthFactory =
-    std::function<std::shared_ptr<const Strength>(Params& strength, Params& material)>;
+// eos: the material's EOS table (JH-2 derives its P_HEL from it), null where absent.
+using StrengthFactory = std::function<std::shared_ptr<const Strength>(Params& strength, Params& material,
+                                                                      const toml::table* eos)>;
 
 template <class Eos>
 std::shared_ptr<const Physics> build(const Eos& e, const MaterialModels& m) {
@@ -111,22 +114,69 @@ std::shared_ptr<const Strength> johnson_cook(Params& s, Params& mat, JohnsonCook
   return std::make_shared<JohnsonCook>(j, form);
 }
 
+// JH-2 (strength/jh2.hpp). P_HEL is derived from the HEL along the material's own uniaxial
+// elastic path (its EOS at zero internal energy, its shear modulus): a tabulated p_hel
+// is refused rather than silently overridden.
+std::shared_ptr<const Strength> jh2(Params& s, Params& mat, const toml::table* eos) {
+  s.keys({"model", "A", "N", "B", "M", "C", "T", "D1", "D2", "hel", "reference_rate", "damage", "intact_max",
+          "fractured_max", "taylor_quinney"});
+  Jh2Params j;
+  j.A = s.get("A", dim::none);
+  j.N = s.get("N", dim::none);
+  j.B = s.get("B", dim::none);
+  j.M = s.get("M", dim::none);
+  j.C = s.get("C", dim::none);
+  j.T = s.get("T", dim::pressure);
+  j.hel = s.get("hel", dim::pressure);
+  j.rate0 = s.get_or("reference_rate", dim::rate, 1.0);
+  j.intact_max = s.get_or("intact_max", dim::none, j.intact_max);
+  j.fractured_max = s.get_or("fractured_max", dim::none, j.fractured_max);
+  for (const auto& [k, v] : {std::pair<const char*, double>{"A", j.A}, {"N", j.N}, {"hel", j.hel},
+                              {"reference_rate", j.rate0}, {"intact_max", j.intact_max},
+                              {"fractured_max", j.fractured_max}})
+    positive(s, k, v);
+  for (const auto& [k, v] : {std::pair<const char*, double>{"B", j.B}, {"M", j.M}, {"C", j.C}, {"T", j.T}})
+    if (v < 0.0) s.fail(k, "must not be negative (got " + std::to_string(v) + ")");
+  const double G = mat.get("shear_modulus", dim::pressure), rho0 = mat.get("density", dim::density);
+  if (!eos) s.fail("model", "'jh2' derives P_HEL from the material's EOS: the material needs one");
+  toml::table copy = *eos;
+  Params e(&copy, s.where().substr(0, s.where().rfind('.')) + ".eos");
+  const std::string model = e.text_or("model", "");
+  if (model == Polynomial::kName) {
+    const double K1 = e.get("K1", dim::pressure), K2 = e.get("K2", dim::pressure), K3 = e.get("K3", dim::pressure);
+    j.p_hel = Jh2::derive_p_hel(j.hel, G, [&](double mu) { return mu * (K1 + mu * (K2 + mu * K3)); });
+  } else if (model == MieGruneisen::kName) {
+    MieGruneisen m;
+    m.rho0 = rho0;
+    m.c0 = e.get("c0", dim::velocity);
+    m.s = e.get("s", dim::none);
+    m.gamma0 = e.get("gamma0", dim::none);
+    j.p_hel = Jh2::derive_p_hel(j.hel, G, [&](double mu) { return m.eval(rho0 * (1.0 + mu), 0.0).p; });
+  } else {
+    s.fail("model", "'jh2' derives P_HEL from a polynomial or mie_gruneisen EOS (got '" + model + "')");
+  }
+  if (!(j.p_hel > 0.0 && j.p_hel < j.hel))
+    s.fail("hel", "no uniaxial elastic state of the EOS reaches it (the HEL must exceed 0 and stay in the "
+                  "EOS's range)");
+  return std::make_shared<Jh2>(j);
+}
+
 const std::map<std::string, StrengthFactory>& strength_registry() {
   static const std::map<std::string, StrengthFactory> r = {
       {"none",
-       [](Params& s, Params&) {
+       [](Params& s, Params&, const toml::table*) {
          s.keys({"model"});
          return std::shared_ptr<const Strength>();
        }},
       {PerfectlyPlastic::kName,
-       [](Params& s, Params&) {
+       [](Params& s, Params&, const toml::table*) {
          s.keys({"model", "yield_stress", "taylor_quinney"});
          const double Y = s.get("yield_stress", dim::pressure);
          positive(s, "yield_stress", Y);
          return std::make_shared<PerfectlyPlastic>(Y);
        }},
       {LinearHardening::kName,
-       [](Params& s, Params& mat) {
+       [](Params& s, Params& mat, const toml::table*) {
          s.keys({"model", "yield_stress", "tangent_modulus", "plastic_modulus", "taylor_quinney"});
          const double Y = s.get("yield_stress", dim::pressure);
          positive(s, "yield_stress", Y);
@@ -144,10 +194,11 @@ const std::map<std::string, StrengthFactory>& strength_registry() {
          }
          return std::make_shared<LinearHardening>(Y, h);
        }},
+      {Jh2::kName, jh2},
       {JohnsonCook::kLogName,
-       [](Params& s, Params& mat) { return johnson_cook(s, mat, JohnsonCook::Rate::log); }},
+       [](Params& s, Params& mat, const toml::table*) { return johnson_cook(s, mat, JohnsonCook::Rate::log); }},
       {JohnsonCook::kPowerName,
-       [](Params& s, Params& mat) { return johnson_cook(s, mat, JohnsonCook::Rate::power); }},
+       [](Params& s, Params& mat, const toml::table*) { return johnson_cook(s, mat, JohnsonCook::Rate::power); }},
   };
   return r;
 }
@@ -224,7 +275,6 @@ const std::map<std::string, DamageFactory>& damage_registry() {
 // Names a scene may use that are models of later issues: a clear message, not a typo hint.
 const std::map<std::string, std::string>& planned() {
   static const std::map<std::string, std::string> r = {
-      {"jh2", "the JH-2 brittle strength model"},
   };
   return r;
 }
@@ -284,13 +334,26 @@ MaterialModels parse_material_models(const std::string& name, const std::string&
     st.fail("model", "unknown strength model '" + m.strength + "'" +
                          did_you_mean(m.strength, strength_model_names()));
   }
-  m.yield = sf->second(st, mat);
+  m.yield = sf->second(st, mat, sub(t, "eos", where));
   st.allow("taylor_quinney");
   m.constants.heat_fraction = st.get_or("taylor_quinney", dim::none, 0.9);
+  // JH-2's damage D (D1, D2 of its table) is an option of the strength: damage = true.
+  if (const auto* j = dynamic_cast<const Jh2*>(m.yield.get()); j && st.flag_or("damage", false)) {
+    Jh2DamageParams d;
+    d.D1 = st.get("D1", dim::none);
+    d.D2 = st.get("D2", dim::none);
+    positive(st, "D1", d.D1);
+    if (d.D2 < 0.0) st.fail("D2", "must not be negative (got " + std::to_string(d.D2) + ")");
+    d.T = j->params().T, d.p_hel = j->params().p_hel;
+    m.damage = Jh2Damage::kName;
+    m.damage_model = std::make_shared<Jh2Damage>(d);
+  }
   st.finish();
   // Damage next: it may add T (p_f's thermal term) and adds D to the layout.
   if (const toml::table* dt = sub(t, "damage", where)) {
     Params dp(dt, where + ".damage");
+    if (m.damage_model)
+      dp.fail("model", "the jh2 strength carries its own damage (strength.damage = true): no [damage] table beside it");
     m.damage = dp.text_or("model", "");
     const auto& dreg = damage_registry();
     auto df = dreg.find(m.damage);

@@ -403,6 +403,11 @@ class Solid final : public Physics {
       st.eps_p = L_.ep >= 0 ? U[L_.ep][k] : 0.0;
       st.T = L_.T >= 0 ? U[L_.T][k] : k_.reference_T;
       st.D = L_.D >= 0 ? U[L_.D][k] : 0.0;
+      if (strength_->uses_pressure()) {
+        double Uk[kMaxComponents] = {};
+        for (int c = 0; c < L_.n; ++c) Uk[c] = U[c][k];
+        st.p = local(Uk).p;  // the return does not change p (p does not depend on s)
+      }
       const ReturnResult r = radial_return(se, k_.G, *strength_, st, dt);
       if (!r.plastic) continue;
       const double f = r.scale;
@@ -426,7 +431,9 @@ class Solid final : public Physics {
         double Uk[kMaxComponents] = {};  // zeroed: the compiler cannot see L_.n >= 7
         for (int c = 0; c < L_.n; ++c) Uk[c] = U[c][k];
         DamageState ds;
-        ds.triaxiality = r.yield > 0.0 ? -local(Uk).p / r.yield : 0.0;
+        const double pk = local(Uk).p;
+        ds.triaxiality = r.yield > 0.0 ? -pk / r.yield : 0.0;
+        ds.p = pk;
         ds.rate = dt > 0.0 ? r.dep / dt : 0.0;
         ds.T = st.T;
         const double Dn = st.D + damage_->increment(ds, r.dep);

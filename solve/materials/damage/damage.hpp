@@ -14,6 +14,7 @@ struct DamageState {
   double triaxiality = 0.0;  // sigma* = sigma_m / sigma_eq, sigma_m = -p (tension positive)
   double rate = 0.0;         // equivalent plastic strain rate (1/s)
   double T = 293.0;          // temperature (K)
+  double p = 0.0;            // pressure (compression positive)
 };
 
 class Damage {

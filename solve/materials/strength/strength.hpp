@@ -1,5 +1,5 @@
 #pragma once
-// The yield stress of a strength model, sigma_y(eps_p, rate, T, D), behind one interface:
+// The yield stress of a strength model, sigma_y(eps_p, rate, T, D, p), behind one interface:
 // the radial return (radial_return.hpp) asks for it, and the solid's state layout asks
 // which state variables it depends on, so that a scene carries only the fields it needs.
 #include <string>
@@ -12,6 +12,7 @@ struct YieldState {
   double rate = 0.0;
   double T = 293.0;
   double D = 0.0;
+  double p = 0.0;  // pressure (compression positive), for the pressure-dependent models
 };
 
 class Strength {
@@ -22,6 +23,8 @@ class Strength {
   virtual bool uses_plastic_strain() const { return false; }
   virtual bool uses_temperature() const { return false; }
   virtual bool uses_rate() const { return false; }
+  // Whether the yield stress reads the pressure (JH-2): the solid then gives it.
+  virtual bool uses_pressure() const { return false; }
   // For models linear in the plastic-strain increment (perfectly plastic, linear
   // hardening): sigma_y(eps_p + d) = y0 + h d. Lets the return solve in closed form.
   virtual bool linear(const YieldState& /*s*/, double& /*y0*/, double& /*h*/) const {
