@@ -3,9 +3,12 @@
 // solid (7), Johnson-Cook with eps_p and T (9, al1100 of data/materials.toml: heating and
 // thermal softening) and Johnson-Cook with eps_p, T and the cumulative damage D (10,
 // weldox460e: beta = 1 coupling), the last two built by the material registry exactly as
-// a scene builds them, plus crater's Euler ideal gas for reference. One thread by default
-// (per-core cost). The porosity xi has no model yet (void growth is a later issue), so no
-// case carries it.
+// a scene builds them, plus crater's Euler ideal gas for reference. The void growth state
+// (al1100 with its voids enabled: eps_p, T, xi, 10 components) twice: at the bench's
+// compression (the growth law is evaluated and finds no tension) and stretched to a mean
+// tension of 1.3 GPa, above the growth threshold (the voids grow, P(xi) by quadrature at
+// every point). JH-2 (soda_lime_glass, cubic EOS, 7 components; with its damage D, 8).
+// One thread by default (per-core cost).
 //
 //   bench-solids [--cells N] [--steps K] [--json FILE]
 #include <omp.h>
@@ -38,7 +41,8 @@ struct Timing {
 };
 
 // A periodic square with a shear wave strong enough to yield (u = 50 m/s sin 2 pi y).
-Timing time_it(std::shared_ptr<const Physics> ph, bool solid, double rho0, int n, int steps) {
+// p0: the initial pressure of a solid (tension negative).
+Timing time_it(std::shared_ptr<const Physics> ph, bool solid, double rho0, double p0, int n, int steps) {
   Grid g;
   g.cells = {n, n};
   g.lower = {0, 0};
@@ -56,8 +60,8 @@ Timing time_it(std::shared_ptr<const Physics> ph, bool solid, double rho0, int n
     if (solid) {
       w[0] = rho0 * (1.0 + 1e-3 * std::sin(2 * pi * x / 0.01));
       w[1] = 50.0 * std::sin(2 * pi * y / 0.01);
-      w[3] = 1e8;
-      for (int c = 4; c < nw; ++c) w[c] = names[c] == "T" ? 293.0 : 0.0;  // room temperature
+      w[3] = p0;
+      for (int c = 4; c < nw; ++c) w[c] = names[c] == "T" ? 293.0 : names[c] == "xi" ? 1e-4 : 0.0;  // room temperature
     } else {
       w[0] = 1.0 + 0.2 * std::sin(2 * pi * (x + y) / 0.01);
       w[1] = 1.0, w[2] = 0.5, w[3] = 1.0;
@@ -96,11 +100,18 @@ int main(int argc, char** argv) {
   auto library = [](const char* entry) {
     return make_physics(parse_material_models(entry, library_material_text(entry)));
   };
+  // A library entry with one value of its text replaced (a scene's override).
+  auto library_with = [](const char* entry, const std::string& from, const std::string& to) {
+    std::string text = library_material_text(entry);
+    text.replace(text.find(from), from.size(), to);
+    return make_physics(parse_material_models(entry, text));
+  };
   struct Case {
     const char* name;
     std::shared_ptr<const Physics> ph;
     bool solid;
     double rho0;
+    double p0 = 1e8;
   } cases[] = {
       {"euler_ideal_gas (solve/physics)", make_ideal_gas(1.4), false, 1.0},
       {"gas: Solid<IdealGas>, 4 components",
@@ -114,6 +125,13 @@ int main(int argc, char** argv) {
        2770.0},
       {"JC+T+D: weldox460e, MG + JC power + cumulative damage, eps_p T D, 10 components",
        library("weldox460e"), true, 7850.0},
+      {"VG: al1100 voids on, MG + JC power + void growth, eps_p T xi, 10 components, compressed",
+       library_with("al1100", "enabled = false", "enabled = true"), true, 2770.0},
+      {"VG: al1100 voids on, as above, in tension (p = -1.3 GPa: the voids grow)",
+       library_with("al1100", "enabled = false", "enabled = true"), true, 2770.0, -1.3e9},
+      {"JH-2: soda_lime_glass, cubic EOS + JH-2, 7 components", library("soda_lime_glass"), true, 2530.0},
+      {"JH-2+D: soda_lime_glass, cubic EOS + JH-2 with its damage D, 8 components",
+       library_with("soda_lime_glass", "damage = false", "damage = true"), true, 2530.0},
   };
   Json out = Json::object();
   out["grid"] = std::vector<int>{n, n};
@@ -123,12 +141,13 @@ int main(int argc, char** argv) {
   Json rows = Json::array();
   std::printf("%-80s %5s %12s\n", "state", "comp", "ns/update");
   for (const auto& c : cases) {
-    const Timing t = time_it(c.ph, c.solid, c.rho0, n, steps);
+    const Timing t = time_it(c.ph, c.solid, c.rho0, c.p0, n, steps);
     std::printf("%-80s %5d %12.1f\n", c.name, c.ph->components(), t.ns_per_update);
     Json r = Json::object();
     r["state"] = c.name;
     r["components"] = c.ph->components();
     r["physics"] = c.ph->name();
+    r["initial_pressure_pa"] = c.solid ? c.p0 : 0.0;
     r["fields"] = c.ph->component_names();
     r["ns_per_cell_update"] = t.ns_per_update;
     r["cell_updates_per_s"] = 1e9 / t.ns_per_update;

@@ -28,7 +28,7 @@ struct SpallMaterial {
   exact::EpMaterial ep;
   double c0 = 0;
   bool voids = false;
-  double xi0 = kNaN, xic = kNaN;
+  double xi0 = kNaN, xic = kNaN, eta = kNaN;
 };
 
 const BodySpec& spall_body(const Scene& scene, const std::string& name) {
@@ -54,7 +54,8 @@ SpallMaterial spall_material(const Scene& scene, const std::string& name) {
   m.ep.pressure = [eos](double r, double e) { return eos.eval(r, r * e).p; };
   m.ep.rho_max = eos.s > 1.0 ? eos.rho0 * eos.s / (eos.s - 1.0) : 1e300;
   m.c0 = eos.c0;
-  if (models.void_model) m.voids = true, m.xi0 = models.void_model->initial(), m.xic = models.void_model->critical();
+  if (models.void_model) m.voids = true, m.xi0 = models.void_model->initial(), m.xic = models.void_model->critical(),
+                              m.eta = models.void_model->params().eta;
   return m;
 }
 
@@ -153,7 +154,7 @@ Json spall_1d_reference(const Scene& scene) {
   j["c0_m_s"] = sm.c0;
   j["yield_stress_at_rest"] = sm.ep.Y;
   j["void_growth"] = sm.voids;
-  if (sm.voids) j["initial_porosity"] = sm.xi0, j["critical_porosity"] = sm.xic;
+  if (sm.voids) j["initial_porosity"] = sm.xi0, j["critical_porosity"] = sm.xic, j["viscosity"] = sm.eta;
   Json two = Json::object();
   two["middle"] = exact::to_json(piston.middle());
   two["behind"] = exact::to_json(piston.behind());
