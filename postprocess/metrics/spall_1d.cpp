@@ -20,6 +20,10 @@ namespace {
 
 const double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kPullBackDrop = 0.05;  // the minimum counts once the velocity fell 5 % of the peak
+// The spall signal: the velocity rises again by 2 % of the peak after the minimum (the
+// recompression of the spalled layer gives 33-41 m/s at 800 m/s; the sampled plateau's
+// noise is about 1 m/s).
+constexpr double kSignalRise = 0.02;
 constexpr double kOnsetFactor = 10.0;   // growth has started where xi > 10 xi0 (a transient of 2.5 xi0 at the rear face as the shock reflects is not the spall)
 
 // The target's material as the metrics read it: its EOS, the yield at rest (for the exact
@@ -292,7 +296,7 @@ MetricList spall_1d_metrics(const RunFolder& run, const std::string& out_dir) {
   bool signal = false;
   if (kmin < n) {
     while (kmin + 1 < n && v[kmin + 1] <= v[kmin]) ++kmin;
-    for (std::size_t k = kmin; k < n; ++k) signal = signal || v[k] > v[kmin] + kPullBackDrop * v[kpk];
+    for (std::size_t k = kmin; k < n; ++k) signal = signal || v[k] > v[kmin] + kSignalRise * v[kpk];
   }
   const double vmin = kmin < n ? v[kmin] : kNaN, dU = v[kpk] - vmin;
   m.add("free_surface_peak_m_s", v[kpk]);

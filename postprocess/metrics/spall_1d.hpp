@@ -13,7 +13,7 @@
 //   * the rear free-surface velocity (d/dt of the rear front): peak, the first minimum
 //     after it (the pull-back minimum: the velocity has fallen by 5 % of the peak, and
 //     falls no further), the pull-back dU = peak - minimum, whether the velocity rises
-//     again after it (the spall signal), and the acoustic spall strength
+//     again after it by 2 % of the peak (the spall signal), and the acoustic spall strength
 //     sigma_sp = rho0 c0 dU / 2 (c0 the bulk sound speed of the target's EOS);
 //   * the largest tension in the target, sigma_zz and the mean stress -p (the porous
 //     material's acting stress), where and when.

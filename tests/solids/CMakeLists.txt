@@ -17,3 +17,11 @@ add_test(NAME solids.wilkins_free_coarse
                  ${PROJECT_SOURCE_DIR}/pipelines/solids ${CMAKE_CURRENT_SOURCE_DIR}/check_wilkins_free.py)
 set_tests_properties(solids.wilkins_free_coarse PROPERTIES
                      ENVIRONMENT "OMP_WAIT_POLICY=passive;OMP_NUM_THREADS=2")
+
+# The coarse spall-1d level (plate-impact spall with void growth) and its damage-free run
+# through pre -> solve -> post and the pipeline's script (about a minute).
+add_test(NAME solids.spall_1d_coarse
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/spall_1d.sh ${CRATER_BIN} ${PROJECT_SOURCE_DIR}/pipelines/spall-1d
+                 ${CMAKE_CURRENT_BINARY_DIR}/spall_1d ${SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_spall_1d.py)
+set_tests_properties(solids.spall_1d_coarse PROPERTIES
+                     ENVIRONMENT "OMP_WAIT_POLICY=passive;OMP_NUM_THREADS=1" TIMEOUT 300)
