@@ -8,6 +8,7 @@
 
 #include "core/errors.hpp"
 #include "solve/materials/damage/jh2_damage.hpp"
+#include "solve/materials/eos/mie_gruneisen.hpp"
 #include "solve/materials/eos/polynomial.hpp"
 #include "solve/materials/radial_return.hpp"
 #include "solve/materials/registry.hpp"
@@ -137,6 +138,22 @@ TEST(Jh2, RegistryOptionsAndRefusals) {
   std::string t = glass_text();
   t.replace(t.find("A = 0.93"), 8, "A = -0.9");
   EXPECT_NE(error_of(t).find("materials.g.strength.A: must be positive"), std::string::npos);
+  // A Hugoniot-based (Mie-Gruneisen) EOS instead of the cubic: P_HEL from it (illustrative
+  // c0, s, gamma0: the root of p_MG(mu, e = 0) + (4/3) G ln(1 + mu) = HEL, checked here).
+  t = glass_text();
+  const auto e0 = t.find("[eos]"), e1 = t.find("[strength]");
+  t.replace(e0, e1 - e0, "[eos]\nmodel = 'mie_gruneisen'\nc0 = 4000.0\ns = 1.5\ngamma0 = 1.0\n\n");
+  const auto mg = parse_material_models("g", t);
+  const double ph = dynamic_cast<const Jh2*>(mg.yield.get())->params().p_hel;
+  MieGruneisen m;
+  m.rho0 = 2530.0, m.c0 = 4000.0, m.s = 1.5, m.gamma0 = 1.0;
+  double lo = 0.0, hi = 0.5;
+  for (int i = 0; i < 200; ++i) {
+    const double mu = 0.5 * (lo + hi);
+    (m.eval(2530.0 * (1 + mu), 0.0).p + 4.0 / 3.0 * 30.4e9 * std::log1p(mu) < 5.95e9 ? lo : hi) = mu;
+  }
+  EXPECT_NEAR(ph, m.eval(2530.0 * (1 + lo), 0.0).p, 1e-6 * ph);
+  EXPECT_TRUE(dynamic_cast<const Solid<MieGruneisen>*>(make_physics(mg).get()));
   t = glass_text();
   t.replace(t.find("hel = 5950000000.0"), 18, "hel = 500e9");
   EXPECT_NE(error_of(t).find("materials.g.strength.hel"), std::string::npos);
