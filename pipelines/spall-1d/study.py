@@ -15,8 +15,8 @@ COLUMNS = [
     ("variant", None),
     ("flyer_mm", "%.3g"), ("target_mm", "%.3g"), ("speed_m_s", "%.0f"), ("xi0", "%.3g"), ("eta_pa_s", "%.3g"),
     ("failed", "%s"), ("spall_plane_depth_mm", "%.3f"), ("acoustic_mm", "%.3f"), ("crossing_mm", "%.3f"),
-    ("minus_acoustic_pct_of_flyer", "%.1f"), ("first_failure_us", "%.3f"), ("growth_onset_us", "%.3f"),
-    ("peak_porosity", "%.3g"), ("free_surface_peak_m_s", "%.1f"), ("pullback_m_s", "%.1f"),
+    ("minus_acoustic_pct_of_flyer", "%.1f"), ("minus_crossing_pct_of_flyer", "%.1f"), ("first_failure_us", "%.3f"), ("growth_onset_us", "%.3f"),
+    ("peak_porosity", "%.3g"), ("free_surface_peak_m_s", "%.1f"), ("spall_signal", "%s"), ("pullback_m_s", "%.1f"),
     ("spall_strength_gpa", "%.3f"), ("peak_tension_gpa", "%.3f"),
 ]
 
@@ -39,9 +39,10 @@ def row(out, variant):
         "eta_pa_s": None, "failed": m.get("failed"), "spall_plane_depth_mm": m.get("spall_plane_depth_mm"),
         "acoustic_mm": ref["spall_plane_depth_acoustic_mm"], "crossing_mm": ref["release_crossing_depth_mm"],
         "minus_acoustic_pct_of_flyer": m.get("spall_plane_minus_acoustic_pct_of_flyer"),
+        "minus_crossing_pct_of_flyer": m.get("spall_plane_minus_crossing_pct_of_flyer"),
         "first_failure_us": us(m.get("first_failure_time_s")), "growth_onset_us": us(m.get("growth_onset_time_s")),
         "peak_porosity": m.get("peak_porosity"), "free_surface_peak_m_s": m["free_surface_peak_m_s"],
-        "pullback_m_s": m["pullback_m_s"], "spall_strength_gpa": m["spall_strength_gpa"],
+        "spall_signal": m["spall_signal"], "pullback_m_s": m["pullback_m_s"], "spall_strength_gpa": m["spall_strength_gpa"],
         "peak_tension_gpa": m["peak_tension_sigma_zz_gpa"], "_h": s["levels"][-1]["h"], "_ref": ref,
     }
 
