@@ -272,10 +272,10 @@ const std::map<std::string, DamageFactory>& damage_registry() {
   return r;
 }
 
-// Names a scene may use that are models of later issues: a clear message, not a typo hint.
+// Names a scene may use that are models of later issues: a clear message, not a typo hint
+// (none at present: jh2 was the last).
 const std::map<std::string, std::string>& planned() {
-  static const std::map<std::string, std::string> r = {
-  };
+  static const std::map<std::string, std::string> r = {};
   return r;
 }
 

@@ -125,8 +125,9 @@ TEST(Registry, UnknownNamesAndKeysAreNamedWithSuggestions) {
   EXPECT_NE(e.find("materials.m.eos.c0"), std::string::npos) << e;
   e = error_of(base + "[eos]\nmodel = 'mie_gruneisan'\n");
   EXPECT_NE(e.find("mie_gruneisen"), std::string::npos) << e;
+  // jh2 (implemented now) names its first missing key.
   e = error_of(base + eos + "[strength]\nmodel = 'jh2'\n");
-  EXPECT_NE(e.find("not implemented"), std::string::npos) << e;
+  EXPECT_NE(e.find("materials.m.strength.A: missing"), std::string::npos) << e;
   // Units are accepted and checked.
   EXPECT_EQ(error_of(base + eos + "[strength]\nmodel = 'perfectly_plastic'\nyield_stress = '0.26 GPa'\n"), "");
   e = error_of(base + eos + "[strength]\nmodel = 'perfectly_plastic'\nyield_stress = '0.26 m/s'\n");
