@@ -15,7 +15,10 @@
 //     code in uniaxial strain), solved for mu, P_HEL = p_eos(mu). For the soda-lime glass
 //     (HEL 5.95 GPa, G 30.4 GPa, the cubic EOS of the paper) P_HEL = 2.90 GPa, against the
 //     2.92 GPa tabulated with a different EOS (Holmquist et al. 1995): the model's own EOS
-//     then reaches the intact surface where the glass's HEL was measured.
+//     then reaches the intact surface where the glass's HEL was measured. (The tabulated
+//     2.92 GPa is reproduced by Holmquist's K2 = -138 GPa with the deviator (4/3) G mu/(1 + mu):
+//     2.920 GPa; the paper's K2 = -130 GPa gives 2.948 GPa with that strain measure, 2.845
+//     with (4/3) G mu, 2.896 with this code's (4/3) G ln(1 + mu).)
 //   * rate* below 1 is taken as 1 (as the log form of Johnson-Cook): the rate term never
 //     softens below the quasi-static surfaces.
 //   * The surfaces' caps (sigma_i,max*, sigma_f,max*) are optional keys, none by default
