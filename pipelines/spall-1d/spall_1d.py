@@ -80,11 +80,12 @@ def main():
         print("spall_1d.py: plot failed:", e, file=sys.stderr)
     print("spall-1d: acoustic plane %.3f mm, release crossing %.3f mm at %.3f us" % (
         ref["spall_plane_depth_acoustic_mm"], ref["release_crossing_depth_mm"], ref["release_crossing_time_s"] * 1e6))
-    for k, lv in enumerate(levels):
+    plain = {tag(lv): lv for lv in nodmg["levels"]} if nodmg else {}
+    for lv in levels:
         m = lv["metrics"]
         extra = ""
-        if nodmg and k < len(nodmg["levels"]):
-            extra = ", no damage: peak tension %.3f GPa" % nodmg["levels"][k]["metrics"]["peak_tension_sigma_zz_gpa"]
+        if tag(lv) in plain:  # the damage-free run at the same cells
+            extra = ", no damage: peak tension %.3f GPa" % plain[tag(lv)]["metrics"]["peak_tension_sigma_zz_gpa"]
         print("spall-1d %s: spall plane %s mm, first failure %s us, peak xi %s, free surface peak %.1f m/s, "
               "pull-back %.1f m/s, spall strength %.3f GPa, peak tension %.3f GPa%s" % (
                   tag(lv), fmt(m.get("spall_plane_depth_mm"), "%.3f"),
