@@ -68,6 +68,16 @@ class GhostFluidCoupling final : public InterfaceCoupling {
   mutable std::vector<double> power_;  // per material, from the last fill
 };
 
+// Whether the state U carries the pressure p its primitive asked for: an EOS with a tensile
+// limit holds no more tension than its cutoff, and a mirror ghost whose odd pressure lies
+// beyond it would leave the surface loaded (at 1 km/s, Al on Al, 0.4 mm, a 2 GPa cutoff:
+// the mirror ghosts held -2 GPa against -8 GPa and the energy grew fivefold in 2 us).
+bool holds_pressure(const Physics& ph, const double* U, double p) {
+  double w[kMaxComponents];
+  ph.to_primitive(U, w);
+  return std::fabs(w[3] - p) <= 1e-9 * std::fabs(p) + 1e-3;
+}
+
 bool admissible(const Physics& ph, const double* U) {
   const double* pu[kMaxComponents];
   for (int c = 0; c < ph.components(); ++c) pu[c] = U + c;
@@ -180,7 +190,7 @@ void GhostFluidCoupling::fill_material(std::vector<Material>& mats, std::size_t 
         interface_ghost(wg);
       }
       m.physics->to_conserved(wg, U);
-      if (!admissible(*m.physics, U)) {
+      if (!admissible(*m.physics, U) || !holds_pressure(*m.physics, U, wg[3])) {
         ++repaired;
         if (mirrored) {
           interface_ghost(wg);
