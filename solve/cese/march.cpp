@@ -75,7 +75,8 @@ void Solver::content_weights(bool node, int i, double& w0, double& w1, bool& cli
 }
 
 void Solver::march_rows(const Level& src, Level& dst, bool to_cells, double dt,
-                        const std::vector<char>* only, const std::vector<char>* reduced,
+                        const std::vector<char>* only, const Windows* cols,
+                        const std::vector<char>* reduced,
                         const std::vector<char>* lxf, std::vector<std::vector<int>>& bad,
                         bool reuse_rows) {
   const int off = to_cells ? 0 : 1;  // corners of new (i, j): old (i + a - off, j + b - off)
@@ -102,9 +103,33 @@ void Solver::march_rows(const Level& src, Level& dst, bool to_cells, double dt,
   auto dst_x = [&](int i) { return to_cells ? grid_.xc(i) : grid_.xn(i); };
   auto dst_y = [&](int j) { return to_cells ? grid_.yc(j) : grid_.yn(j); };
 
-  // Old row js -> coefficients.
-  auto make_row = [&](int js, RowBuf& rb, Scratch& sc) {
-    const std::size_t p0 = src_index(-off, js);
+  // Columns [a, b) of new row j to compute (cols: the caller's windows; none: all), and
+  // the window of buffer columns of old row js: the corners of the new rows above and
+  // below it that are computed.
+  auto new_window = [&](int j) -> std::array<int, 2> {
+    if (!cols) return {0, nnew};
+    return (*cols)[std::size_t(j)];
+  };
+  auto old_window = [&](int js) -> std::array<int, 2> {
+    if (!cols) return {0, ncol};
+    int a = ncol, b = 0;
+    for (int r = std::max(js + off - 1, 0); r <= std::min(js + off, nrows - 1); ++r) {
+      const auto w = (*cols)[std::size_t(r)];
+      if (w[0] < w[1]) a = std::min(a, w[0]), b = std::max(b, w[1] + 1);
+    }
+    return {a, std::max(a, b)};
+  };
+
+  // Old row js -> coefficients, over its window of buffer columns [k0, k1) (old columns
+  // k0 - off .. k1 - 1 - off): every array below is offset by k0, the buffers keep their
+  // columns.
+  auto make_row = [&](int js, RowBuf& rbuf, Scratch& sc) {
+    const int k0 = old_window(js)[0], n = old_window(js)[1] - k0;
+    if (n <= 0) return;
+    auto at = [&](int f, int c) { return rbuf.at(f, c) + k0; };
+    auto sat = [&](int f, int c) { return sc.at(f, c) + k0; };
+    double* xs = sc.xs.data() + k0;
+    const std::size_t p0 = src_index(k0 - off, js);
     const double* U[kMaxComponents];
     const double* Ux[kMaxComponents];
     const double* Uy[kMaxComponents];
@@ -113,12 +138,12 @@ void Solver::march_rows(const Level& src, Level& dst, bool to_cells, double dt,
       U[c] = &src.U[c][p0];
       Ux[c] = &src.Ux[c][p0];
       Uy[c] = &src.Uy[c][p0];
-      o[0][c] = rb.at(kUt, c);
-      for (int f = 1; f < 7; ++f) o[f][c] = sc.at(f - 1, c);
+      o[0][c] = at(kUt, c);
+      for (int f = 1; f < 7; ++f) o[f][c] = sat(f - 1, c);
     }
-    for (int k = 0; k < ncol; ++k) sc.xs[k] = src_x(k - off);
+    for (int k = 0; k < n; ++k) xs[k] = src_x(k0 + k - off);
     const double y = src_y(js);
-    PointRow row{ncol, U, Ux, Uy, sc.xs.data(), y};
+    PointRow row{n, U, Ux, Uy, xs, y};
     PointTerms t{o[0], o[1], o[2], o[3], o[4], o[5], o[6]};
     physics_->point_terms(row, t, setting);
     const double cx = dt / (4 * dx), cy = dt / (4 * dy), q = dt / 4;
@@ -127,10 +152,10 @@ void Solver::march_rows(const Level& src, Level& dst, bool to_cells, double dt,
       const double *u = U[c], *ux = Ux[c], *uy = Uy[c], *ut = o[0][c];
       const double *F = o[1][c], *G = o[2][c], *AUy = o[3][c], *BUx = o[4][c];
       const double *AUt = o[5][c], *BUt = o[6][c];
-      double *up = rb.at(kUp, c), *q0 = rb.at(kQ0, c), *a1 = rb.at(kA1, c);
-      double *a2 = rb.at(kA2, c), *a3 = rb.at(kA3, c);
+      double *up = at(kUp, c), *q0 = at(kQ0, c), *a1 = at(kA1, c);
+      double *a2 = at(kA2, c), *a3 = at(kA3, c);
 #pragma omp simd
-      for (int k = 0; k < ncol; ++k) {
+      for (int k = 0; k < n; ++k) {
         up[k] = u[k] + 0.5 * dt * ut[k];
         q0[k] = 0.25 * u[k];
         a1[k] = (dx / 16) * ux[k] + cx * (F[k] + q * AUt[k]);
@@ -141,14 +166,14 @@ void Solver::march_rows(const Level& src, Level& dst, bool to_cells, double dt,
     if (reduced) {
       // Reduced SEs (positivity fallback): constant in space and time, U_t = 0.
       const char* flag = reduced->data() + p0;
-      for (int k = 0; k < ncol; ++k) {
+      for (int k = 0; k < n; ++k) {
         if (!flag[k]) continue;
         for (int c = 0; c < nc; ++c) {
-          rb.at(kUt, c)[k] = 0.0;
-          rb.at(kUp, c)[k] = U[c][k];
-          rb.at(kA1, c)[k] = cx * o[1][c][k];
-          rb.at(kA2, c)[k] = cy * o[2][c][k];
-          rb.at(kA3, c)[k] = 0.0;
+          at(kUt, c)[k] = 0.0;
+          at(kUp, c)[k] = U[c][k];
+          at(kA1, c)[k] = cx * o[1][c][k];
+          at(kA2, c)[k] = cy * o[2][c][k];
+          at(kA3, c)[k] = 0.0;
         }
       }
     }
@@ -166,11 +191,11 @@ void Solver::march_rows(const Level& src, Level& dst, bool to_cells, double dt,
         const double *u = U[c], *ux = Ux[c], *uy = Uy[c];
         const double *F = o[1][c], *G = o[2][c], *AUy = o[3][c], *BUx = o[4][c];
         const double *AUt = o[5][c], *BUt = o[6][c];
-        double* P0[2] = {rb.at(kP0m, c), rb.at(kP0p, c)};
-        double* P1[2] = {rb.at(kP1m, c), rb.at(kP1p, c)};
-        for (int k = 0; k < ncol; ++k) {
+        double* P0[2] = {at(kP0m, c), at(kP0p, c)};
+        double* P1[2] = {at(kP1m, c), at(kP1p, c)};
+        for (int k = 0; k < n; ++k) {
           const bool red = flag && flag[k];  // reduced SE: constant, U_t = 0
-          const double xq = sc.xs[k];
+          const double xq = xs[k];
           const double fy = red ? 0.0 : AUy[k], gx = red ? 0.0 : BUx[k];
           const double ft = red ? 0.0 : AUt[k], gt = red ? 0.0 : BUt[k];
           for (int h = 0; h < 2; ++h) {
@@ -191,16 +216,16 @@ void Solver::march_rows(const Level& src, Level& dst, bool to_cells, double dt,
       const double* Us[kMaxComponents];
       double* S[kMaxComponents];
       for (int c = 0; c < nc; ++c) {
-        double* w = sc.data.data() + (std::size_t(6) * nc + c) * ncol;
-        const double *u = U[c], *ux = Ux[c], *uy = Uy[c], *ut = rb.at(kUt, c);
-        for (int k = 0; k < ncol; ++k)
+        double* w = sat(6, c);
+        const double *u = U[c], *ux = Ux[c], *uy = Uy[c], *ut = at(kUt, c);
+        for (int k = 0; k < n; ++k)
           w[k] = u[k] - sx * (dx / 4) * ux[k] - sy * (dy / 4) * uy[k] + q * ut[k];
         Us[c] = w;
-        S[c] = rb.at(kS0 + s, c);
+        S[c] = at(kS0 + s, c);
       }
-      double* xq = sc.data.data() + std::size_t(7) * nc * ncol;  // spare scratch row
-      for (int k = 0; k < ncol; ++k) xq[k] = sc.xs[k] - sx * dx / 4;
-      PointRow qrow{ncol, Us, Ux, Uy, xq, y - sy * dy / 4};
+      double* xq = sat(7, 0);  // spare scratch row
+      for (int k = 0; k < n; ++k) xq[k] = xs[k] - sx * dx / 4;
+      PointRow qrow{n, Us, Ux, Uy, xq, y - sy * dy / 4};
       if (rw) {
         // r-weighted right side at the quarter point: r S + F (for Euler (0, p, 0, 0);
         // mass and energy get none, to round-off).
@@ -211,10 +236,23 @@ void Solver::march_rows(const Level& src, Level& dst, bool to_cells, double dt,
     }
   };
 
+  // Threads take contiguous blocks of new rows of about equal work (the points computed,
+  // plus a row's fixed cost), so that a body in a part of the grid keeps both busy.
+  std::vector<long> work(std::size_t(nrows) + 1, 0);
+  for (int j = 0; j < nrows; ++j) {
+    const auto w = new_window(j);
+    const bool on = (!only || (*only)[std::size_t(j)]) && w[0] < w[1];
+    work[std::size_t(j) + 1] = work[std::size_t(j)] + (on ? w[1] - w[0] + 8 : 0);
+  }
 #pragma omp parallel
   {
     const int nt = omp_get_num_threads(), tid = omp_get_thread_num();
-    const int j0 = int((long(nrows) * tid) / nt), j1 = int((long(nrows) * (tid + 1)) / nt);
+    auto block_start = [&](int t) {
+      if (t >= nt) return nrows;
+      const long target = (work.back() * t) / nt;
+      return int(std::lower_bound(work.begin(), work.end(), target) - work.begin());
+    };
+    const int j0 = tid == 0 ? 0 : block_start(tid), j1 = block_start(tid + 1);
     RowBuf rows[2];
     Scratch sc;
     if (j0 < j1) {
@@ -251,6 +289,12 @@ void Solver::march_rows(const Level& src, Level& dst, bool to_cells, double dt,
         if (!reuse_rows || held != j - off) make_row(j - off, B, sc);
       }
       make_row(j + 1 - off, T, sc);
+      const auto win = new_window(j);
+      const int ia = win[0], ib = win[1];
+      if (ia >= ib) {
+        if (!only || reuse_rows) lo = 1 - lo, held = j + 1 - off;
+        continue;
+      }
       const std::size_t pd = dst_index(0, j);
       const std::size_t ps = src_index(-off, j - off), pt = src_index(-off, j + 1 - off);
       for (int c = 0; c < nc && rw; ++c) {
@@ -265,7 +309,7 @@ void Solver::march_rows(const Level& src, Level& dst, bool to_cells, double dt,
         const double *s01 = T.at(kS2, c), *s11 = T.at(kS3, c);
         const double w = dt / 8;
         double* m = &mb[std::size_t(c) * nnew];
-        for (int i = 0; i < nnew; ++i) {
+        for (int i = ia; i < ib; ++i) {
           const double left = (p0mb[i] - p1mb[i]) + (p0mt[i] + p1mt[i]) + w * (s00[i] + s01[i]);
           const double right = (p0pb[i + 1] - p1pb[i + 1]) + (p0pt[i + 1] + p1pt[i + 1]) +
                                w * (s10[i + 1] + s11[i + 1]);
@@ -275,7 +319,7 @@ void Solver::march_rows(const Level& src, Level& dst, bool to_cells, double dt,
         // below once the new slope is known, so that (U_P, U_x) hold exactly m.
         double* u = &dst.U[c][pd];
         const bool odd = physics_->parity(c, 0) < 0;
-        for (int i = 0; i < nnew; ++i) {
+        for (int i = ia; i < ib; ++i) {
           const double gx = 0.25 * (src.Ux[c][ps + i] + src.Ux[c][ps + i + 1] +
                                     src.Ux[c][pt + i] + src.Ux[c][pt + i + 1]);
           const bool clipped = (clip_lo && i == 0) || (clip_hi && i == nnew - 1);
@@ -289,7 +333,7 @@ void Solver::march_rows(const Level& src, Level& dst, bool to_cells, double dt,
         const double *a3b = B.at(kA3, c), *a3t = T.at(kA3, c);
         double* u = &dst.U[c][pd];
 #pragma omp simd
-        for (int i = 0; i < nnew; ++i) {
+        for (int i = ia; i < ib; ++i) {
           u[i] = (q0b[i] + q0b[i + 1] + q0t[i] + q0t[i + 1]) +
                  (a1b[i] + a1t[i] - a1b[i + 1] - a1t[i + 1]) +
                  (a2b[i] + a2b[i + 1] - a2t[i] - a2t[i + 1]) +
@@ -300,7 +344,7 @@ void Solver::march_rows(const Level& src, Level& dst, bool to_cells, double dt,
           const double *s01 = T.at(kS2, c), *s11 = T.at(kS3, c);
           const double w = dt / 8;
           const char* skip = lxf ? lxf->data() + pd : nullptr;
-          for (int i = 0; i < nnew; ++i)
+          for (int i = ia; i < ib; ++i)
             if (!skip || !skip[i]) u[i] += w * ((s00[i] + s10[i + 1]) + (s01[i] + s11[i + 1]));
         }
       }
@@ -309,7 +353,7 @@ void Solver::march_rows(const Level& src, Level& dst, bool to_cells, double dt,
         // the CE. For the Euler geometric source this scales U by 1 + eps (eps = -u dt/2r)
         // and adds eps p to E, which keeps p > 0 (the quarter-point sources of corners with
         // different velocities need not).
-        for (int i = 0; i < nnew; ++i) {
+        for (int i = ia; i < ib; ++i) {
           if (!(*lxf)[pd + i]) continue;
           double Uv[kMaxComponents], Z[kMaxComponents], S[kMaxComponents];
           const double* pu[kMaxComponents];
@@ -331,7 +375,7 @@ void Solver::march_rows(const Level& src, Level& dst, bool to_cells, double dt,
       if (implicit_src) {
         // U - (dt/2) S(U) = U_flux per point by Newton with a difference Jacobian; the
         // source sees the corners' mean derivatives.
-        for (int i = 0; i < nnew; ++i) {
+        for (int i = ia; i < ib; ++i) {
           double Uf[kMaxComponents], Uk[kMaxComponents], Dx[kMaxComponents],
               Dy[kMaxComponents], S0[kMaxComponents], S1[kMaxComponents];
           double J[kMaxComponents][kMaxComponents + 1];
@@ -402,11 +446,11 @@ void Solver::march_rows(const Level& src, Level& dst, bool to_cells, double dt,
       if (ctau) {
         // Local Courant numbers of the new points for tau and the W-3 cap.
         const double* U[kMaxComponents];
-        for (int c = 0; c < nc; ++c) U[c] = &dst.U[c][pd];
-        for (int i = 0; i < nnew; ++i) tmp[i] = dst_x(i);
-        PointRow row{nnew, U, U, U, tmp.data(), dst_y(j)};
-        physics_->signal_speeds(row, nux.data(), nuy.data(), nullptr);
-        for (int i = 0; i < nnew; ++i) {
+        for (int c = 0; c < nc; ++c) U[c] = &dst.U[c][pd + ia];
+        for (int i = ia; i < ib; ++i) tmp[i] = dst_x(i);
+        PointRow row{ib - ia, U, U, U, tmp.data() + ia, dst_y(j)};
+        physics_->signal_speeds(row, nux.data() + ia, nuy.data() + ia, nullptr);
+        for (int i = ia; i < ib; ++i) {
           nux[i] = std::min(1.0, nux[i] * dt / dx);
           nuy[i] = std::min(1.0, nuy[i] * dt / dy);
         }
@@ -424,7 +468,7 @@ void Solver::march_rows(const Level& src, Level& dst, bool to_cells, double dt,
           const double ix = 2.0 / dx, iy = 2.0 / dy, hx = dx / 2, hy = dy / 2;
           const double *gxb = &src.Ux[c][ps], *gxt = &src.Ux[c][pt];
           const double *gyb = &src.Uy[c][ps], *gyt = &src.Uy[c][pt];
-          for (int i = 0; i < nnew; ++i) {
+          for (int i = ia; i < ib; ++i) {
             const double sxm = 0.5 * ((upb[i] + hy * gyb[i]) + (upt[i] - hy * gyt[i]));
             const double sxp = 0.5 * ((upb[i + 1] + hy * gyb[i + 1]) + (upt[i + 1] - hy * gyt[i + 1]));
             const double sym = 0.5 * ((upb[i] + hx * gxb[i]) + (upb[i + 1] - hx * gxb[i + 1]));
@@ -440,7 +484,7 @@ void Solver::march_rows(const Level& src, Level& dst, bool to_cells, double dt,
           // for any |d| above 1e-284 it is lost in rounding, so the result is exact.
           if (alpha == 1.0) {
 #pragma omp simd
-            for (int i = 0; i < nnew; ++i) {
+            for (int i = ia; i < ib; ++i) {
               const double xm = (u[i] - 0.5 * (upb[i] + upt[i])) * ix;
               const double xp = (0.5 * (upb[i + 1] + upt[i + 1]) - u[i]) * ix;
               const double ym = (u[i] - 0.5 * (upb[i] + upb[i + 1])) * iy;
@@ -452,7 +496,7 @@ void Solver::march_rows(const Level& src, Level& dst, bool to_cells, double dt,
             }
           } else {
 #pragma omp simd
-            for (int i = 0; i < nnew; ++i) {
+            for (int i = ia; i < ib; ++i) {
               ux[i] = 0.5 * ((0.5 * (upb[i + 1] + upt[i + 1]) - u[i]) +
                              (u[i] - 0.5 * (upb[i] + upt[i]))) * ix;
               uy[i] = 0.5 * ((0.5 * (upt[i] + upt[i + 1]) - u[i]) +
@@ -461,7 +505,7 @@ void Solver::march_rows(const Level& src, Level& dst, bool to_cells, double dt,
           }
         } else if (!ctau) {
           const double ix = 2.0 / dx, iy = 2.0 / dy;
-          for (int i = 0; i < nnew; ++i) {
+          for (int i = ia; i < ib; ++i) {
             const double xm = (u[i] - 0.5 * (upb[i] + upt[i])) * ix;
             const double xp = (0.5 * (upb[i + 1] + upt[i + 1]) - u[i]) * ix;
             const double ym = (u[i] - 0.5 * (upb[i] + upb[i + 1])) * iy;
@@ -472,7 +516,7 @@ void Solver::march_rows(const Level& src, Level& dst, bool to_cells, double dt,
         } else {
           const double *dxb = &src.Ux[c][ps], *dxt = &src.Ux[c][pt];
           const double *dyb = &src.Uy[c][ps], *dyt = &src.Uy[c][pt];
-          for (int i = 0; i < nnew; ++i) {
+          for (int i = ia; i < ib; ++i) {
             // c-tau: evaluate at x_P -+ (1 + tau) dx/4, moving the mid-side values in
             // by (1 - tau) dx/4 along the corners' mean slope.
             const double tx = nux[i], ty = nuy[i];
@@ -498,7 +542,7 @@ void Solver::march_rows(const Level& src, Level& dst, bool to_cells, double dt,
           const double* m = &mb[std::size_t(c) * nnew];
           double* u = &dst.U[c][pd];
           const double* ux = &dst.Ux[c][pd];
-          for (int i = 0; i < nnew; ++i) {
+          for (int i = ia; i < ib; ++i) {
             const bool clipped = (clip_lo && i == 0) || (clip_hi && i == nnew - 1);
             u[i] = (clipped && odd) ? 0.0 : (m[i] - w1[i] * ux[i]) / w0[i];
           }
@@ -507,14 +551,14 @@ void Solver::march_rows(const Level& src, Level& dst, bool to_cells, double dt,
       {  // Physics constraint on the new row (radial return of solids), before the checks.
         double *Un[kMaxComponents], *Dx[kMaxComponents], *Dy[kMaxComponents];
         for (int c = 0; c < nc; ++c)
-          Un[c] = &dst.U[c][pd], Dx[c] = &dst.Ux[c][pd], Dy[c] = &dst.Uy[c][pd];
-        physics_->correct(nnew, Un, Dx, Dy, 0.5 * dt);
+          Un[c] = &dst.U[c][pd + ia], Dx[c] = &dst.Ux[c][pd + ia], Dy[c] = &dst.Uy[c][pd + ia];
+        physics_->correct(ib - ia, Un, Dx, Dy, 0.5 * dt);
       }
       if (options_.check_states || options_.positivity_fallback) {
-        for (int start = 0; start < nnew;) {
+        for (int start = ia; start < ib;) {
           const double* U[kMaxComponents];
           for (int c = 0; c < nc; ++c) U[c] = &dst.U[c][pd + start];
-          const int k = physics_->first_inadmissible(nnew - start, U);
+          const int k = physics_->first_inadmissible(ib - start, U);
           if (k < 0) break;
           bad[j].push_back(start + k);
           start += k + 1;
@@ -548,7 +592,32 @@ void Solver::half_step(Level& src, Level& dst, bool to_cells, double dt) {
     auto on = [&](int r) { return r >= 0 && r < nv && active_rows_[r]; };
     for (int j = 0; j < nrows; ++j) active[j] = to_cells ? (on(j) || on(j + 1)) : on(j);
   }
-  march_rows(src, dst, to_cells, dt, active.empty() ? nullptr : &active, nullptr, nullptr, bad, true);
+  // New windows from the vertex windows (set_active_columns): a vertex row's own; a centre
+  // row's, the centres that the vertices of the rows above and below it read (vertex i
+  // reads centres i - 1 and i).
+  Windows windows;
+  // (Windows assume a ghost column mirrors or copies its neighbour; a periodic x axis
+  // wraps instead, so there every column is marched.)
+  if (!active_columns_.empty() && bc_[0].kind != Boundary::periodic) {
+    windows.assign(std::size_t(nrows), {0, 0});
+    const int nv = int(active_columns_.size());
+    for (int j = 0; j < nrows; ++j) {
+      int a = n0 + 1, b = 0;
+      for (int r = j; r <= (to_cells ? j + 1 : j); ++r) {
+        const bool row_on = active_rows_.empty() ||
+                            (r < int(active_rows_.size()) && active_rows_[std::size_t(r)]);
+        if (r >= nv || !row_on) continue;
+        const auto w = active_columns_[std::size_t(r)];  // vertex columns [first, last]
+        if (w[0] > w[1]) continue;
+        const int first = std::max(to_cells ? w[0] - 1 : w[0], 0);
+        const int end = std::min(w[1] + 1, to_cells ? n0 : n0 + 1);
+        a = std::min(a, first), b = std::max(b, end);
+      }
+      if (a < b) windows[std::size_t(j)] = {a, b};
+    }
+  }
+  const Windows* cols = windows.empty() ? nullptr : &windows;
+  march_rows(src, dst, to_cells, dt, active.empty() ? nullptr : &active, cols, nullptr, nullptr, bad, true);
   auto first_bad = [&]() -> std::pair<int, int> {
     for (int j = 0; j < nrows; ++j)
       if (!bad[j].empty()) return {bad[j][0], j};
@@ -609,7 +678,7 @@ void Solver::half_step(Level& src, Level& dst, bool to_cells, double dt) {
     }
     (void)n0;
     for (auto& b : bad) b.clear();
-    march_rows(src, dst, to_cells, dt, &rows, &reduced, &lxf, bad);
+    march_rows(src, dst, to_cells, dt, &rows, cols, &reduced, &lxf, bad);
   }
   const auto b = first_bad();
   if (b.first >= 0) throw_bad_state(to_cells, b.first, b.second, dst);

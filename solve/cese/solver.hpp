@@ -63,6 +63,15 @@ class Solver {
   // keeps (the multimaterial mode leaves out the rows of a material's dormant state,
   // which its ghost fill resets every step). Results in the marched rows are the same.
   void set_active_rows(std::vector<char> vertex_rows) { active_rows_ = std::move(vertex_rows); }
+  // Vertex columns to march in each vertex row, [first, last] (first > last: none); empty:
+  // all of them. Each half step marches the new points that the vertices of these windows
+  // read: a centre between vertex columns i and i + 1 where either is in a window of the
+  // vertex rows above or below it. Points outside the windows keep their values, under the
+  // same contract as the rows of set_active_rows (which still apply: a row left out there
+  // is left out whatever its window). Results inside the windows are the same.
+  void set_active_columns(std::vector<std::array<int, 2>> vertex_columns) {
+    active_columns_ = std::move(vertex_columns);
+  }
   void set_cycle(long c) { cycle_ = c; }
 
   const Grid& grid() const { return grid_; }
@@ -93,8 +102,11 @@ class Solver {
 
  private:
   void half_step(Level& src, Level& dst, bool to_cells, double dt);
+  // Columns [a, b) of each new row to compute.
+  using Windows = std::vector<std::array<int, 2>>;
   void march_rows(const Level& src, Level& dst, bool to_cells, double dt,
-                  const std::vector<char>* only, const std::vector<char>* reduced,
+                  const std::vector<char>* only, const Windows* cols,
+                  const std::vector<char>* reduced,
                   const std::vector<char>* lxf, std::vector<std::vector<int>>& bad,
                   bool reuse_rows = false);
   bool clipped_side(int side) const;
@@ -115,6 +127,7 @@ class Solver {
   int half_ = 0;  // half step being taken (1 or 2), for messages
   std::unique_ptr<HaloExchange> halo_;  // the only filler of ghost centres
   std::vector<char> active_rows_;  // set_active_rows; empty: every row
+  std::vector<std::array<int, 2>> active_columns_;  // set_active_columns; empty: every column
 };
 
 }  // namespace crater::cese

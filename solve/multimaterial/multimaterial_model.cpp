@@ -132,16 +132,38 @@ double MultiModel::stable_dt(double cfl) const {
 
 // Rows without a vertex in the material's region or band hold its dormant state, which
 // the coupling resets every step and nothing in the region reads within a step (see
-// ghost_fluid.cpp): the solver leaves them out.
+// ghost_fluid.cpp): the solver leaves them out. In the rows it marches it leaves out the
+// columns more than one vertex away from the region and band in that row and the rows
+// next to it: those vertices and all they read hold the dormant state at rest with zero
+// slopes, which a march keeps bit for bit where its conserved components are exact in
+// binary (at rest, zero stress, integer reference densities and temperatures: every
+// reference run comes out the same) and to the last bit otherwise; nothing in the region
+// reads them within a step, and the coupling resets them before the next.
 void MultiModel::march(const StepContext& c) {
   const Grid& g = grid_;
   const double band = scene_.interfaces.band_cells * g.hmin();
+  const int n0 = g.cells[0], n1 = g.cells[1];
   for (auto& m : mats_) {
-    std::vector<char> rows(std::size_t(g.cells[1] + 1), 0);
-    for (int j = 0; j <= g.cells[1]; ++j)
-      for (int i = 0; i <= g.cells[0] && !rows[std::size_t(j)]; ++i)
-        if (m.phi[g.node(i, j)] < band) rows[std::size_t(j)] = 1;
+    // The band columns [first, last] of each vertex row (first > last: none).
+    std::vector<std::array<int, 2>> own(std::size_t(n1 + 1)), cols(std::size_t(n1 + 1));
+#pragma omp parallel for schedule(static)
+    for (int j = 0; j <= n1; ++j) {
+      int first = n0 + 1, last = -1;
+      for (int i = 0; i <= n0; ++i)
+        if (m.phi[g.node(i, j)] < band) first = std::min(first, i), last = i;
+      own[std::size_t(j)] = {first, last};
+    }
+    std::vector<char> rows(std::size_t(n1 + 1), 0);
+    for (int j = 0; j <= n1; ++j) {
+      rows[std::size_t(j)] = own[std::size_t(j)][0] <= own[std::size_t(j)][1];
+      int first = n0 + 1, last = -1;
+      for (int r = std::max(j - 1, 0); r <= std::min(j + 1, n1); ++r)
+        if (own[std::size_t(r)][0] <= own[std::size_t(r)][1])
+          first = std::min(first, own[std::size_t(r)][0]), last = std::max(last, own[std::size_t(r)][1]);
+      cols[std::size_t(j)] = {std::max(first - 1, 0), std::min(last + 1, n0)};
+    }
     m.solver->set_active_rows(std::move(rows));
+    m.solver->set_active_columns(std::move(cols));
     m.solver->set_time(c.t);
     m.solver->set_cycle(c.s.header.cycle);
     m.solver->advance(c.dt);  // throws RunError naming the point, field and step

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 #include <omp.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <vector>
@@ -111,6 +113,59 @@ TEST(State, ActiveRowsMarchTheSameValues) {
   };
   EXPECT_TRUE(same(run(nullptr, false), run(&all, false))) << "every row given";
   EXPECT_TRUE(same(run(nullptr, true), run(&part, true))) << "rows 5-7 and 20-24 left out";
+}
+
+// set_active_columns: the vertices outside each row's window are reset to a fixed state
+// after every step, and the windowed march must match a full march reset alike, bit for
+// bit, on one thread and on two (the threads' row blocks follow the windows' work).
+// Windows touch the axis (the clipped on-axis CE), the outer side and neither; some rows
+// are left out altogether.
+TEST(State, ActiveColumnsMarchTheSameValues) {
+  const int n = 24, N = 5;
+  std::vector<char> rows(std::size_t(n + 1), 1);
+  std::vector<std::array<int, 2>> cols(std::size_t(n + 1));
+  for (int j = 0; j <= n; ++j) {
+    rows[std::size_t(j)] = j >= 10 && j < 12 ? 0 : 1;
+    cols[std::size_t(j)] = j < 8 ? std::array<int, 2>{0, 9} : j < 16 ? std::array<int, 2>{5, 18}
+                                                                     : std::array<int, 2>{12, n};
+  }
+  const Grid g = test::square(n, 1.0, Geometry::axisymmetric);
+  auto inside = [&](int i, int j) {
+    const int jj = std::min(std::max(j, 0), n), ii = std::min(std::max(i, 0), n);
+    return rows[std::size_t(jj)] && ii >= cols[std::size_t(jj)][0] && ii <= cols[std::size_t(jj)][1];
+  };
+  auto run = [&](bool windows, int threads) {
+    omp_set_num_threads(threads);
+    cese::Solver s = blast_rz(n);
+    std::vector<std::vector<double>> init;
+    for (const auto& a : s.arrays()) init.push_back(*a.data);
+    if (windows) s.set_active_rows(rows), s.set_active_columns(cols);
+    for (int k = 0; k < N; ++k) {
+      s.advance(s.stable_dt(0.8));
+      auto arr = s.arrays();
+      for (std::size_t q = 0; q < arr.size(); ++q)
+        for (int j = -g.ghost; j <= n + g.ghost; ++j)
+          for (int i = -g.ghost; i <= n + g.ghost; ++i)
+            if (!inside(i, j)) (*arr[q].data)[g.node(i, j)] = init[q][g.node(i, j)];
+    }
+    std::vector<std::vector<double>> out;
+    for (const auto& a : s.arrays()) out.push_back(*a.data);
+    omp_set_num_threads(1);
+    return out;
+  };
+  auto same = [](const std::vector<std::vector<double>>& a, const std::vector<std::vector<double>>& b) {
+    for (std::size_t q = 0; q < a.size(); ++q)
+      if (std::memcmp(a[q].data(), b[q].data(), a[q].size() * sizeof(double)) != 0) return false;
+    return true;
+  };
+  const auto full = run(false, 1);
+  EXPECT_TRUE(same(full, run(true, 1))) << "windows, 1 thread";
+  EXPECT_TRUE(same(full, run(true, 2))) << "windows, 2 threads";
+  // The windows matter: without the reset outside them the runs differ.
+  cese::Solver a = blast_rz(n), b = blast_rz(n);
+  b.set_active_rows(rows), b.set_active_columns(cols);
+  for (int k = 0; k < N; ++k) a.advance(0.002), b.advance(0.002);
+  EXPECT_FALSE(same({*a.arrays()[0].data}, {*b.arrays()[0].data}));
 }
 
 TEST(State, ClosedBoxConservesMassAndEnergy) {
