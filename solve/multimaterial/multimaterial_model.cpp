@@ -125,8 +125,10 @@ void MultiModel::resume_outflow() {
 void MultiModel::fill() { counts_ = coupling_->fill(mats_); }
 
 double MultiModel::stable_dt(double cfl) const {
+  const auto t0 = std::chrono::steady_clock::now();
   double dt = std::numeric_limits<double>::infinity();
   for (const auto& m : mats_) dt = std::min(dt, m.solver->stable_dt(cfl));
+  stable_dt_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return dt;
 }
 

@@ -54,6 +54,8 @@ class MultiModel final : public ModeModel {
   std::vector<std::string> stage_names() const;
   // Wall time spent in each stage since the model was made (seconds, stage_names order).
   const std::vector<double>& stage_seconds() const { return stage_seconds_; }
+  // Wall time spent in stable_dt (the driver's step size, outside the stages).
+  double stable_dt_seconds() const { return stable_dt_seconds_; }
   // Where [diagnostics] files go (crater-solve's output folder).
   void set_output_folder(const std::string& folder);
 
@@ -98,6 +100,7 @@ class MultiModel final : public ModeModel {
   bool phi_valid_ = false;  // vertex level sets match the fronts (set after a step)
   std::vector<Stage> stages_;
   std::vector<double> stage_seconds_;
+  mutable double stable_dt_seconds_ = 0.0;
 };
 
 std::shared_ptr<MultiModel> multi_model(const RunState& s);

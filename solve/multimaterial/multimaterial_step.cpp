@@ -53,16 +53,20 @@ class MultiStepper : public Stepper {
     for (std::size_t k = 0; k < names.size(); ++k) out += (k ? ", " : " ") + names[k];
     return out + "\n";
   }
-  // The share of the step in each stage (the serial stages show up here).
+  // The share of the step in each stage and in the step size before it (the serial
+  // stages show up here), with the seconds of each.
   std::string stage_report() const override {
-    const auto names = model_->stage_names();
-    const auto& sec = model_->stage_seconds();
+    auto names = model_->stage_names();
+    auto sec = model_->stage_seconds();
+    names.push_back("time step");
+    sec.push_back(model_->stable_dt_seconds());
     double total = 0;
     for (double x : sec) total += x;
     std::string out = "  stages:";
-    char buf[160];
+    char buf[200];
     for (std::size_t k = 0; k < names.size(); ++k) {
-      std::snprintf(buf, sizeof buf, "%s %s %.1f %%", k ? "," : "", names[k].c_str(), total > 0 ? 100.0 * sec[k] / total : 0.0);
+      std::snprintf(buf, sizeof buf, "%s %s %.1f %% (%.3f s)", k ? "," : "", names[k].c_str(),
+                    total > 0 ? 100.0 * sec[k] / total : 0.0, sec[k]);
       out += buf;
     }
     return out + "\n";

@@ -29,3 +29,9 @@ set_tests_properties(pipeline.translate_stages pipeline.translate_products pipel
 add_test(NAME pipeline.readme_scene_valid
          COMMAND ${SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/readme_scene.py
                  ${PROJECT_SOURCE_DIR}/README.md ${CRATER_BIN}/crater-pre)
+
+# make bench's runner end to end at tiny sizes (the figures are not checked: timings).
+add_test(NAME pipeline.bench_smoke
+         COMMAND ${SYSTEM_PYTHON} ${PROJECT_SOURCE_DIR}/bench/run_bench.py --bin ${CRATER_BIN} --quick
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/bench_smoke)
+set_tests_properties(pipeline.bench_smoke PROPERTIES ENVIRONMENT "OMP_WAIT_POLICY=passive")
