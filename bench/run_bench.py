@@ -68,8 +68,9 @@ def solve(bin_dir, scene, sets, work, steps, threads):
                 if s:
                     stages[s.group(1)] = {"share": float(s.group(2)) / 100, "seconds": float(s.group(3))}
             r["stages"] = stages
-            r["largest_stage_besides_march"] = max(
-                ((k, v["share"]) for k, v in stages.items() if k != "march"), key=lambda kv: kv[1])
+            others = [(k, v["share"]) for k, v in stages.items() if k != "march"]
+            if others:  # (an older build's report gives no seconds: no stages here)
+                r["largest_stage_besides_march"] = max(others, key=lambda kv: kv[1])
     if r["steps"] is None:
         raise SystemExit("bench: no stop line from crater-solve on %s" % scene)
     return r
