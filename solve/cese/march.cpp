@@ -628,6 +628,7 @@ void Solver::half_step(Level& src, Level& dst, bool to_cells, double dt) {
     if (options_.check_states && b.first >= 0) throw_bad_state(to_cells, b.first, b.second, dst);
     return;
   }
+  if (first_bad().first < 0) return;  // (before the flag arrays: most half steps end here)
   auto src_index = [&](int i, int j) { return to_cells ? grid_.node(i, j) : grid_.cell(i, j); };
   std::vector<char> reduced(to_cells ? grid_.node_count() : grid_.cell_count(), 0);
   std::vector<char> lxf(to_cells ? grid_.cell_count() : grid_.node_count(), 0);

@@ -33,8 +33,8 @@ FrontMotion::FrontMotion(const Scene& scene, const Grid& grid, const SideRules& 
 }
 
 void FrontMotion::start(const std::vector<Material>& mats) {
-  u0_.assign(mats.size(), {});
-  v0_.assign(mats.size(), {});
+  u0_.resize(mats.size());  // (kept from step to step: no fresh pages each step)
+  v0_.resize(mats.size());
   for (std::size_t q = 0; q < mats.size(); ++q) node_velocity(mats[q], u0_[q], v0_[q]);
 }
 
@@ -42,8 +42,11 @@ void FrontMotion::advance(std::vector<Front>& fronts, const std::vector<Material
   for (std::size_t q = 0; q < mats.size(); ++q) {
     std::vector<double> u1, v1;
     node_velocity(mats[q], u1, v1);
-    for (std::size_t p = 0; p < u1.size(); ++p)
-      u1[p] = 0.5 * (u0_[q][p] + u1[p]), v1[p] = 0.5 * (v0_[q][p] + v1[p]);
+    const std::ptrdiff_t n = std::ptrdiff_t(u1.size());
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t p = 0; p < n; ++p)
+      u1[std::size_t(p)] = 0.5 * (u0_[q][std::size_t(p)] + u1[std::size_t(p)]),
+      v1[std::size_t(p)] = 0.5 * (v0_[q][std::size_t(p)] + v1[std::size_t(p)]);
     std::vector<Front> mine;
     std::vector<std::size_t> where;
     for (std::size_t f = 0; f < fronts.size(); ++f)
@@ -81,10 +84,15 @@ void FrontMotion::keep_in_grid(std::vector<Front>& fronts, double t_end) const {
 
 void FrontMotion::node_velocity(const Material& m, std::vector<double>& u, std::vector<double>& v) const {
   const Grid& g = grid_;
-  u.assign(g.node_count(), 0.0);
-  v.assign(g.node_count(), 0.0);
   const double far = band_cells_ * g.hmin();
   const auto& V = m.solver->vertices();
+  // Every vertex is its own: a parallel loop gives the same numbers on any thread count.
+  const std::ptrdiff_t n = std::ptrdiff_t(g.node_count());
+  u.resize(std::size_t(n));
+  v.resize(std::size_t(n));
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t p = 0; p < n; ++p) u[std::size_t(p)] = v[std::size_t(p)] = 0.0;
+#pragma omp parallel for schedule(static)
   for (int j = 0; j <= g.cells[1]; ++j)
     for (int i = 0; i <= g.cells[0]; ++i) {
       const std::size_t p = g.node(i, j);

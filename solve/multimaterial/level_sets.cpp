@@ -58,7 +58,12 @@ LevelSets::LevelSets(const Scene& scene, const Grid& grid, const SideRules& side
 
 void LevelSets::project(const std::vector<Front>& fronts, std::vector<Material>& mats) {
   const Grid vg = vertex_grid(grid_);
-  for (auto& phi : body_phi_) phi.assign(grid_.node_count(), 1e30);
+  const std::ptrdiff_t nodes = std::ptrdiff_t(grid_.node_count());
+  for (auto& phi : body_phi_) {
+    phi.resize(std::size_t(nodes));
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t p = 0; p < nodes; ++p) phi[std::size_t(p)] = 1e30;
+  }
   for (const auto& f : fronts)
     for (std::size_t b = 0; b < body_names_.size(); ++b)
       if (f.body == body_names_[b]) {
