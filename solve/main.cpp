@@ -1,6 +1,8 @@
 // crater-solve CHECKPOINT [--until T] [--steps N] [-o DIR] [-q]
 // Advances a checkpoint written by crater-pre (or by an earlier crater-solve) and writes
 // later checkpoints on the scene's schedule. Exit codes: 0 done, 1 run failure, 2 bad input.
+#include <malloc.h>
+
 #include <cstdio>
 #include <cstring>
 #include <string>
@@ -23,6 +25,12 @@ static void usage(FILE* out) {
 }
 
 int main(int argc, char** argv) {
+  // A step allocates and frees grid-sized scratch (level sets, node velocities, ghost
+  // flags); glibc would give those pages back to the kernel and fault them in afresh every
+  // step (a sixth of a 400 x 1000 plugging step on one thread). Arrays up to 32 MiB come
+  // from the heap and freed memory stays there. Values are unaffected.
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
   SolveOptions o;
   return run_program("crater-solve", [&]() -> int {
     for (int k = 1; k < argc; ++k) {

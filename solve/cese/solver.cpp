@@ -114,6 +114,35 @@ double Solver::stable_dt(double cfl) const {
   return cfl * grid_.hmin() / smax;
 }
 
+double Solver::max_speed_marched(bool& outside) const {
+  const int n0 = grid_.cells[0], n1 = grid_.cells[1];
+  const bool rows = !active_rows_.empty(), cols = !active_columns_.empty() && bc_[0].kind != Boundary::periodic;
+  double smax = 0.0;
+  int out = 0;
+#pragma omp parallel for schedule(static) reduction(max : smax) reduction(| : out)
+  for (int j = 0; j <= n1; ++j) {
+    int a = 0, b = n0;
+    if (rows && (j >= int(active_rows_.size()) || !active_rows_[std::size_t(j)])) a = 1, b = 0;
+    if (cols && a <= b) {
+      const auto& w = active_columns_[std::size_t(j)];
+      a = std::max(w[0], 0), b = std::min(w[1], n0);
+    }
+    if (a > 0 || b < n0) out = 1;
+    if (a > b) continue;
+    const int n = b - a + 1;
+    const double* U[kMaxComponents];
+    const double* Z[kMaxComponents];
+    for (int c = 0; c < nc_; ++c) U[c] = Z[c] = &V_.U[c][grid_.node(a, j)];
+    std::vector<double> s(static_cast<std::size_t>(n)), x(static_cast<std::size_t>(n));
+    for (int i = 0; i < n; ++i) x[std::size_t(i)] = grid_.xn(a + i);
+    PointRow row{n, U, Z, Z, x.data(), grid_.yn(j)};
+    physics_->signal_speeds(row, nullptr, nullptr, s.data());
+    for (double v : s) smax = std::max(smax, v);
+  }
+  outside = out != 0;
+  return smax;
+}
+
 void Solver::advance(double dt) {
   if (!(dt > 0.0) || !std::isfinite(dt))
     throw RunError("cese: time step " + std::to_string(dt) + " is not positive at cycle " +

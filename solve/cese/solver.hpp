@@ -44,6 +44,11 @@ class Solver {
 
   // Largest dt with cfl * hmin / max(|velocity| + c) over the vertices.
   double stable_dt(double cfl) const;
+  // Largest time-step signal speed (|velocity| + c) over the vertices that the last step
+  // marched (set_active_rows, set_active_columns; all of them when none are set), and
+  // whether any vertex lies outside those: a caller that knows what they hold adds their
+  // speed (the multimaterial mode: its dormant state).
+  double max_speed_marched(bool& outside) const;
   // One full step of size dt (both half steps). Throws RunError at a non-physical state.
   void advance(double dt);
   // Steps until t_end (last step shortened to land on it); returns the number of steps.

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 
+#include "core/errors.hpp"
 #include "solve/scheme_setup.hpp"
 
 namespace crater::multimaterial {
@@ -126,8 +127,28 @@ void MultiModel::fill() { counts_ = coupling_->fill(mats_); }
 
 double MultiModel::stable_dt(double cfl) const {
   const auto t0 = std::chrono::steady_clock::now();
+  // Each solver's speeds over the vertices it marched; the others hold the dormant state
+  // (the coupling put it there and no march touched it since: see march()), whose speed
+  // stands for them all (a signal speed is a function of the state alone). The maximum is
+  // that of a scan of every vertex, bit for bit, without the scan of the dormant part.
   double dt = std::numeric_limits<double>::infinity();
-  for (const auto& m : mats_) dt = std::min(dt, m.solver->stable_dt(cfl));
+  for (const auto& m : mats_) {
+    bool outside = false;
+    double smax = m.solver->max_speed_marched(outside);
+    if (outside) {
+      double Ud[kMaxComponents], s = 0.0, x = grid_.xn(0);
+      m.physics->to_conserved(m.dormant.data(), Ud);
+      const double* U[kMaxComponents];
+      for (int c = 0; c < m.physics->components(); ++c) U[c] = Ud + c;
+      const PointRow row{1, U, U, U, &x, grid_.yn(0)};
+      m.physics->signal_speeds(row, nullptr, nullptr, &s);
+      smax = std::max(smax, s);
+    }
+    if (!(smax > 0.0) || !std::isfinite(smax))
+      throw RunError("multimaterial: no finite positive signal speed for the time step in material '" + m.name +
+                     "' at cycle " + std::to_string(m.solver->cycle()));
+    dt = std::min(dt, cfl * grid_.hmin() / smax);
+  }
   stable_dt_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return dt;
 }
