@@ -11,6 +11,10 @@ namespace crater::multimaterial {
 
 namespace {
 
+// Loops over the vertices that do only a few operations each run in threads only on
+// grids this large: on smaller ones waking the threads costs more than the loop.
+constexpr std::ptrdiff_t kThreadedVertices = std::ptrdiff_t(1) << 17;
+
 FrontTrackingOptions tracking(const Scene& s) {
   FrontTrackingOptions o;
   o.interpolation = s.fronts.interpolation == "exact" ? "bilinear" : s.fronts.interpolation;
@@ -43,7 +47,7 @@ void FrontMotion::advance(std::vector<Front>& fronts, const std::vector<Material
     std::vector<double> u1, v1;
     node_velocity(mats[q], u1, v1);
     const std::ptrdiff_t n = std::ptrdiff_t(u1.size());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= kThreadedVertices)
     for (std::ptrdiff_t p = 0; p < n; ++p)
       u1[std::size_t(p)] = 0.5 * (u0_[q][std::size_t(p)] + u1[std::size_t(p)]),
       v1[std::size_t(p)] = 0.5 * (v0_[q][std::size_t(p)] + v1[std::size_t(p)]);
@@ -90,9 +94,9 @@ void FrontMotion::node_velocity(const Material& m, std::vector<double>& u, std::
   const std::ptrdiff_t n = std::ptrdiff_t(g.node_count());
   u.resize(std::size_t(n));
   v.resize(std::size_t(n));
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= kThreadedVertices)
   for (std::ptrdiff_t p = 0; p < n; ++p) u[std::size_t(p)] = v[std::size_t(p)] = 0.0;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= kThreadedVertices)
   for (int j = 0; j <= g.cells[1]; ++j)
     for (int i = 0; i <= g.cells[0]; ++i) {
       const std::size_t p = g.node(i, j);

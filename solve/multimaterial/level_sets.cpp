@@ -8,6 +8,10 @@ namespace crater::multimaterial {
 
 namespace {
 
+// Loops over the vertices that do only a few operations each run in threads only on
+// grids this large: on smaller ones waking the threads costs more than the loop.
+constexpr std::ptrdiff_t kThreadedVertices = std::ptrdiff_t(1) << 17;
+
 // The grid whose cell centres are the vertices of g (signed_distance works on centres).
 Grid vertex_grid(const Grid& g) {
   Grid s = g;
@@ -61,7 +65,7 @@ void LevelSets::project(const std::vector<Front>& fronts, std::vector<Material>&
   const std::ptrdiff_t nodes = std::ptrdiff_t(grid_.node_count());
   for (auto& phi : body_phi_) {
     phi.resize(std::size_t(nodes));
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (nodes >= kThreadedVertices)
     for (std::ptrdiff_t p = 0; p < nodes; ++p) phi[std::size_t(p)] = 1e30;
   }
   for (const auto& f : fronts)

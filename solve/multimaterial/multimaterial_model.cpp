@@ -169,7 +169,8 @@ void MultiModel::march(const StepContext& c) {
   for (auto& m : mats_) {
     // The band columns [first, last] of each vertex row (first > last: none).
     std::vector<std::array<int, 2>> own(std::size_t(n1 + 1)), cols(std::size_t(n1 + 1));
-#pragma omp parallel for schedule(static)
+    // (In threads only on large grids: a comparison per vertex does not pay for waking them.)
+#pragma omp parallel for schedule(static) if (std::ptrdiff_t(n0 + 1) * (n1 + 1) >= (std::ptrdiff_t(1) << 17))
     for (int j = 0; j <= n1; ++j) {
       int first = n0 + 1, last = -1;
       for (int i = 0; i <= n0; ++i)
