@@ -35,3 +35,8 @@ add_test(NAME pipeline.readme_scene_valid
 add_test(NAME pipeline.pre_range_warnings
          COMMAND ${SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/range_warnings.py ${CRATER_BIN}/crater-pre
                  ${PROJECT_SOURCE_DIR}/tests/bad_input/good_multimaterial.toml ${CMAKE_CURRENT_BINARY_DIR}/range_warnings)
+# make bench's runner end to end at tiny sizes (the figures are not checked: timings).
+add_test(NAME pipeline.bench_smoke
+         COMMAND ${SYSTEM_PYTHON} ${PROJECT_SOURCE_DIR}/bench/run_bench.py --bin ${CRATER_BIN} --quick
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/bench_smoke)
+set_tests_properties(pipeline.bench_smoke PROPERTIES ENVIRONMENT "OMP_WAIT_POLICY=passive")
