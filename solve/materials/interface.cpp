@@ -48,12 +48,7 @@ class RegistryInterface final : public InterfacePhysics {
     for (int c = 0; c < nw_; ++c) ws[c] = w[c];
     ws[1] = ws[2] = 0.0;
     physics_->to_conserved(ws, U);
-    const double* Up[kMaxComponents];
-    for (int c = 0; c < physics_->components(); ++c) Up[c] = &U[c];
-    double x = 1.0, s = 0.0;
-    PointRow row{1, Up, Up, Up, &x, 0.0};
-    physics_->signal_speeds(row, nullptr, nullptr, &s);
-    f.Z = rho * s;
+    f.Z = rho * rest_signal_speed(U);
     f.Zs = L_.sxx >= 0 ? std::sqrt(rho * shear_modulus(w)) : 0.0;
     return f;
   }
@@ -174,6 +169,15 @@ class RegistryInterface final : public InterfacePhysics {
     double p, cb2, cl2;
   };
   Bulk bulk_at(const double* w, double rho, double e) const;
+  // The physics' signal speed of a conserved state at rest (c_L for a solid).
+  double rest_signal_speed(const double* U) const {
+    const double* Up[kMaxComponents];
+    for (int c = 0; c < physics_->components(); ++c) Up[c] = &U[c];
+    double x = 1.0, s = 0.0;
+    PointRow row{1, Up, Up, Up, &x, 0.0};
+    physics_->signal_speeds(row, nullptr, nullptr, &s);
+    return s;
+  }
   double yield_stress(const double* w) const;
   // The bulk path from (rho, e, p) to pressure p_t with the normal deviator snn held:
   // Hugoniot (compression) or release isentrope (expansion); du is the plastic wave's
@@ -203,11 +207,7 @@ RegistryInterface::Bulk RegistryInterface::bulk_at(const double* w, double rho, 
   Bulk b;
   b.p = wp[3];
   // c_L from the physics' signal speed at rest (as face()), c_b from it without the shear part.
-  const double* Up[kMaxComponents];
-  for (int c = 0; c < physics_->components(); ++c) Up[c] = &U[c];
-  double x = 1.0, sp = 0.0;
-  PointRow row{1, Up, Up, Up, &x, 0.0};
-  physics_->signal_speeds(row, nullptr, nullptr, &sp);
+  const double sp = rest_signal_speed(U);
   b.cl2 = sp * sp;
   b.cb2 = b.cl2 - (L_.sxx >= 0 ? 4.0 * shear_modulus(w) / (3.0 * rho) : 0.0);
   return b;
