@@ -77,6 +77,14 @@ class Solver {
   void set_active_columns(std::vector<std::array<int, 2>> vertex_columns) {
     active_columns_ = std::move(vertex_columns);
   }
+  // Whether the last step may have written vertex (i, j): inside its rows and windows, or
+  // anywhere while none were set.
+  bool may_have_marched(int i, int j) const {
+    if (!active_rows_.empty() && !(j < int(active_rows_.size()) && active_rows_[std::size_t(j)])) return false;
+    if (active_columns_.empty() || j >= int(active_columns_.size())) return true;
+    const auto& w = active_columns_[std::size_t(j)];
+    return i >= w[0] && i <= w[1];
+  }
   void set_cycle(long c) { cycle_ = c; }
 
   const Grid& grid() const { return grid_; }
