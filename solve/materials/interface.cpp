@@ -164,11 +164,12 @@ class RegistryInterface final : public InterfacePhysics {
   }
 
   // Pressure, and the squares of the bulk and longitudinal sound speeds, at (rho, e) with
-  // the rest of the state w (deviator, scalars) kept.
+  // the rest of the state w (deviator, scalars) kept; without `speeds` only the pressure
+  // (the Hugoniot root and the elastic-limit state need no more).
   struct Bulk {
-    double p, cb2, cl2;
+    double p, cb2 = 0, cl2 = 0;
   };
-  Bulk bulk_at(const double* w, double rho, double e) const;
+  Bulk bulk_at(const double* w, double rho, double e, bool speeds = true) const;
   // The physics' signal speed of a conserved state at rest (c_L for a solid).
   double rest_signal_speed(const double* U) const {
     const double* Up[kMaxComponents];
@@ -197,7 +198,7 @@ class RegistryInterface final : public InterfacePhysics {
   int nw_;
 };
 
-RegistryInterface::Bulk RegistryInterface::bulk_at(const double* w, double rho, double e) const {
+RegistryInterface::Bulk RegistryInterface::bulk_at(const double* w, double rho, double e, bool speeds) const {
   double wr[kMaxComponents], U[kMaxComponents], wp[kMaxComponents];
   for (int c = 0; c < nw_; ++c) wr[c] = w[c];
   wr[0] = rho, wr[1] = wr[2] = 0.0, wr[3] = 0.0;
@@ -206,6 +207,7 @@ RegistryInterface::Bulk RegistryInterface::bulk_at(const double* w, double rho, 
   physics_->to_primitive(U, wp);
   Bulk b;
   b.p = wp[3];
+  if (!speeds) return b;
   // c_L from the physics' signal speed at rest (as face()), c_b from it without the shear part.
   const double sp = rest_signal_speed(U);
   b.cl2 = sp * sp;
@@ -231,7 +233,7 @@ WaveEnd RegistryInterface::bulk_wave(const double* w, double rho, double e, doub
   if (p_t > p) {
     // Shock: Rankine-Hugoniot with the normal stress, e_t = e + (P + P_t)(1/rho - 1/rho_t)/2,
     // p(rho_t, e_t) = p_t; du = -sqrt((P_t - P)(1/rho - 1/rho_t)).
-    auto g = [&](double rt) { return bulk_at(w, rt, e + 0.5 * (P + P_t) * (1.0 / rho - 1.0 / rt)).p - p_t; };
+    auto g = [&](double rt) { return bulk_at(w, rt, e + 0.5 * (P + P_t) * (1.0 / rho - 1.0 / rt), false).p - p_t; };
     double lo = rho, hi = 1.3 * rho, glo = g(lo), ghi = g(hi);
     for (int k = 0; k < 40 && ghi < 0.0; ++k) lo = hi, glo = ghi, hi *= 1.3, ghi = g(hi);
     if (!(ghi >= 0.0) || !(glo <= 0.0)) {
@@ -317,7 +319,7 @@ WaveEnd RegistryInterface::wave(const double* w, double nx, double ny, double si
   const double P_a = p - snn;
   const double e_e = e + (P_a + 0.5 * dPe) * (1.0 / rho - 1.0 / rho_e);
   const double snn_e = snn - (4.0 * G / 3.0) * eps;
-  const double p_e = bulk_at(w, rho_e, e_e).p;
+  const double p_e = bulk_at(w, rho_e, e_e, false).p;
   const double p_t = (-sigma) + snn_e;  // bulk pressure behind: P_t = -sigma = p_t - snn_e
   WaveEnd pl = bulk_wave(w, rho_e, e_e, p_e, snn_e, p_t);
   pl.du += -dPe / Z;

@@ -60,12 +60,12 @@ class GhostFluidCoupling final : public InterfaceCoupling {
   }
 
  private:
-  void fill_material(std::vector<Material>& mats, std::size_t k, CouplingCounts& n) const;
+  void fill_material(std::vector<Material>& mats, std::size_t k, CouplingCounts& n);
 
   Grid grid_;
   double band_cells_, friction_;
   bool separation_, mirror_free_, nonlinear_;
-  mutable std::vector<double> power_;  // per material, from the last fill
+  std::vector<double> power_;  // per material, from the last fill
 };
 
 // Whether the state U carries the pressure p its primitive asked for: an EOS with a tensile
@@ -84,7 +84,7 @@ bool admissible(const Physics& ph, const double* U) {
   return ph.first_inadmissible(1, pu) < 0;
 }
 
-void GhostFluidCoupling::fill_material(std::vector<Material>& mats, std::size_t k, CouplingCounts& n) const {
+void GhostFluidCoupling::fill_material(std::vector<Material>& mats, std::size_t k, CouplingCounts& n) {
   Material& m = mats[k];
   const Grid& g = grid_;
   const double h = g.hmin(), band = band_cells_ * h;
