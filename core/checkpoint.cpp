@@ -362,6 +362,7 @@ void write_checkpoint(const std::string& path, const CheckpointHeader& h, const 
         write_attr_string(w, fg, "body", fr.body);
         write_attr_i64(w, fg, "closed", fr.closed ? 1 : 0);
         write_attr_i64(w, fg, "ends_on_axis", fr.ends_on_axis ? 1 : 0);
+        write_attr_i64(w, fg, "crack", fr.crack ? 1 : 0);
         hsize_t n = fr.x.size();
         write_dataset(w, fg, "x", fr.x.data(), 1, &n);
         write_dataset(w, fg, "y", fr.y.data(), 1, &n);
@@ -464,6 +465,8 @@ void read_checkpoint_data(const std::string& path, const FieldRegistry& fields,
     fr.body = read_attr_string(rf, one, "body");
     fr.closed = read_attr_i64(rf, one, "closed") != 0;
     fr.ends_on_axis = read_attr_i64(rf, one, "ends_on_axis") != 0;
+    // (Checkpoints written before cracks existed have no such attribute: no cracks.)
+    fr.crack = H5Aexists(one, "crack") > 0 && read_attr_i64(rf, one, "crack") != 0;
     const std::string where = std::string("/fronts/") + name;
     fr.x = read_dataset(r, one, where, "x", 1, nullptr);
     fr.y = read_dataset(r, one, where, "y", 1, nullptr);

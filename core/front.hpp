@@ -17,6 +17,12 @@ struct Front {
   std::string body;             // the body it bounds
   bool closed = true;           // closed polyline
   bool ends_on_axis = false;    // open front closed by its mirror image across r = 0
+  // A crack of its body (solve/multimaterial/cracks.hpp): a closed counter-clockwise loop
+  // whose inside is a traction-free void cut out of the body (the body's region is the
+  // inside of its other fronts less the inside of its cracks). Its markers may lie in the
+  // ghost layer beyond a mirror side (the axis, a wall): a crack meeting the axis continues
+  // into its mirror image there.
+  bool crack = false;
   std::vector<double> x, y;     // marker coordinates (m), in link order
   // Per-marker attributes (same length as x), e.g. "label", "damage".
   std::vector<std::pair<std::string, std::vector<double>>> attributes;

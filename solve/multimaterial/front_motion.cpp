@@ -72,18 +72,26 @@ void FrontMotion::keep_in_grid(std::vector<Front>& fronts, double t_end) const {
   const Grid& g = grid_;
   const double snap = 1e-3 * g.hmin();
   const auto& wall = sides_.wall;
-  for (auto& f : fronts)
+  // A crack's markers may go one cell beyond a mirror side (its image continues there; the
+  // tracker interpolates from the ghost nodes), never beyond an open one.
+  const auto& mirror = sides_.mirror;
+  const double h = g.hmin();
+  for (auto& f : fronts) {
+    const double lo0 = g.lower[0] - (f.crack && mirror[0] ? h : 0.0), hi0 = g.upper[0] + (f.crack && mirror[1] ? h : 0.0);
+    const double lo1 = g.lower[1] - (f.crack && mirror[2] ? h : 0.0), hi1 = g.upper[1] + (f.crack && mirror[3] ? h : 0.0);
     for (std::size_t k = 0; k < f.size(); ++k) {
       if (!std::isfinite(f.x[k]) || !std::isfinite(f.y[k]))
         throw RunError("front '" + f.name + "' marker " + std::to_string(k) + " became non-finite at t = " +
                        std::to_string(t_end) + " s");
-      f.x[k] = std::clamp(f.x[k], g.lower[0], g.upper[0]);
-      f.y[k] = std::clamp(f.y[k], g.lower[1], g.upper[1]);
+      f.x[k] = std::clamp(f.x[k], lo0, hi0);
+      f.y[k] = std::clamp(f.y[k], lo1, hi1);
+      if (f.crack) continue;
       if (wall[0] && f.x[k] < g.lower[0] + snap) f.x[k] = g.lower[0];
       if (wall[1] && f.x[k] > g.upper[0] - snap) f.x[k] = g.upper[0];
       if (wall[2] && f.y[k] < g.lower[1] + snap) f.y[k] = g.lower[1];
       if (wall[3] && f.y[k] > g.upper[1] - snap) f.y[k] = g.upper[1];
     }
+  }
 }
 
 void FrontMotion::node_velocity(const Material& m, std::vector<double>& u, std::vector<double>& v) const {

@@ -60,6 +60,12 @@ LevelSets::LevelSets(const Scene& scene, const Grid& grid, const SideRules& side
   body_phi_.assign(body_names_.size(), {});
 }
 
+// A body's level set from its fronts: the union (minimum) of the insides of its surfaces,
+// less the union of its cracks (the maximum with each crack's distance turned inside out):
+// a crack that reaches a surface opens the body there, one that cuts it leaves two
+// regions, without any surgery on the surface's markers. A crack's markers may lie in the
+// ghost layer beyond a mirror side (front.hpp): they are not moved onto it as a surface's
+// are (wall_extended), so a crack that meets the axis continues into its image.
 void LevelSets::project(const std::vector<Front>& fronts, std::vector<Material>& mats) {
   const Grid vg = vertex_grid(grid_);
   const std::ptrdiff_t nodes = std::ptrdiff_t(grid_.node_count());
@@ -68,15 +74,24 @@ void LevelSets::project(const std::vector<Front>& fronts, std::vector<Material>&
 #pragma omp parallel for schedule(static) if (nodes >= kThreadedVertices)
     for (std::ptrdiff_t p = 0; p < nodes; ++p) phi[std::size_t(p)] = 1e30;
   }
-  for (const auto& f : fronts)
-    for (std::size_t b = 0; b < body_names_.size(); ++b)
-      if (f.body == body_names_[b]) {
-        std::vector<double> phi;
-        signed_distance(wall_extended(f, grid_, sides_, (grid_.ghost - 0.25) * grid_.hmin()), vg, phi, band_cells_);
-        std::vector<double>& bp = body_phi_[b];
+  for (int pass = 0; pass < 2; ++pass)  // the surfaces, then the cracks cut out of them
+    for (const auto& f : fronts)
+      for (std::size_t b = 0; b < body_names_.size(); ++b)
+        if (f.body == body_names_[b] && f.crack == (pass == 1)) {
+          std::vector<double> phi;
+          if (f.crack)
+            signed_distance(f, vg, phi, band_cells_);
+          else
+            signed_distance(wall_extended(f, grid_, sides_, (grid_.ghost - 0.25) * grid_.hmin()), vg, phi, band_cells_);
+          std::vector<double>& bp = body_phi_[b];
+          if (f.crack) {
 #pragma omp parallel for schedule(static)
-        for (std::size_t p = 0; p < phi.size(); ++p) bp[p] = std::min(bp[p], phi[p]);
-      }
+            for (std::size_t p = 0; p < phi.size(); ++p) bp[p] = std::max(bp[p], -phi[p]);
+          } else {
+#pragma omp parallel for schedule(static)
+            for (std::size_t p = 0; p < phi.size(); ++p) bp[p] = std::min(bp[p], phi[p]);
+          }
+        }
   for (auto& m : mats) {
     // The union of the material's bodies, vertex by vertex (a parallel loop: each vertex
     // is its own minimum, whatever the threads).
@@ -93,12 +108,14 @@ void LevelSets::project(const std::vector<Front>& fronts, std::vector<Material>&
 void LevelSets::cells(const std::vector<Front>& fronts, std::vector<std::vector<double>>& out) const {
   for (std::size_t b = 0; b < body_names_.size(); ++b) {
     std::vector<double> phi(grid_.cell_count(), 1e30);
-    for (const auto& f : fronts)
-      if (f.body == body_names_[b]) {
-        std::vector<double> one;
-        signed_distance(f, grid_, one);
-        for (std::size_t p = 0; p < phi.size(); ++p) phi[p] = std::min(phi[p], one[p]);
-      }
+    for (int pass = 0; pass < 2; ++pass)
+      for (const auto& f : fronts)
+        if (f.body == body_names_[b] && f.crack == (pass == 1)) {
+          std::vector<double> one;
+          signed_distance(f, grid_, one);
+          for (std::size_t p = 0; p < phi.size(); ++p)
+            phi[p] = f.crack ? std::max(phi[p], -one[p]) : std::min(phi[p], one[p]);
+        }
     out[b] = phi;
   }
 }
