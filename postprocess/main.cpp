@@ -3,6 +3,7 @@
 //               [--no-vtk] [--raw] [--no-plot] [-q]
 //     one RUN_DIR per resolution; summary.json gets one level each, the finest level
 //     gets the ParaView files (OUT/paraview/NAME.pvd), history.csv and the plots;
+//     multimaterial runs: cracks.csv and crack_summary.csv (postprocess/crack_files.hpp);
 //     --raw adds the CE/SE unknowns as stored to the .vti files.
 //     Multimaterial runs: the materials' budgets per level and OUT/budget.csv, and the
 //     figures of a metrics family (--metrics, postprocess/metrics/case_metrics.hpp).
@@ -21,11 +22,13 @@
 #include "core/errors.hpp"
 #include "core/json.hpp"
 #include "core/run_state.hpp"
+#include "postprocess/crack_files.hpp"
 #include "postprocess/metrics/case_metrics.hpp"
 #include "postprocess/run_folder.hpp"
 #include "postprocess/vtk_export.hpp"
 #include "postprocess/mode_metrics.hpp"
 #include "solve/modes.hpp"
+#include "solve/multimaterial/multimaterial_model.hpp"
 
 using namespace crater;
 namespace fs = std::filesystem;
@@ -73,6 +76,8 @@ void export_finest(const RunFolder& run, const Options& o, const std::string& na
   hist.precision(12);
   if (history) hist << history->history_header();
   std::unique_ptr<RunState> first;
+  CrackSeries cracks(o.vtk ? pv : "", name);
+  bool crack_tables = false;  // multimaterial runs (the mode whose solver grows cracks)
   for (const auto& path : run.checkpoints) {
     auto now = std::make_unique<RunState>(load_run_state(path, attach_mode));
     if (!first) first = std::move(now);  // the first checkpoint, read once, kept for the history
@@ -86,11 +91,14 @@ void export_finest(const RunFolder& run, const Options& o, const std::string& na
       write_fronts_vtu(pv + "/" + name + "_" + stem + "_fronts.vtu", s);
       pvd.push_back({s.header.time, 0, name + "_" + stem + ".vti"});
       pvd.push_back({s.header.time, 1, name + "_" + stem + "_fronts.vtu"});
-      write_pvd(pv + "/" + name + ".pvd", pvd);  // valid after every write
     }
+    cracks.add(s, stem, pvd);
+    crack_tables = crack_tables || multimaterial::multi_model(s) != nullptr;
+    if (o.vtk) write_pvd(pv + "/" + name + ".pvd", pvd);  // valid after every write
     if (history) history->history_rows(s, *first, hist);
   }
   write_text_atomic(o.out + "/history.csv", hist.str());
+  if (crack_tables) cracks.write_tables(o.out);
   if (o.plot && o.vtk) {
     // The plot reads the fronts crater-post just wrote (through meshio), the grid's box
     // and each file's time from here.

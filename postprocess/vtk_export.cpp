@@ -154,6 +154,44 @@ void write_fronts_vtu(const std::string& path, const RunState& s) {
   write_text_atomic(path, os.str());
 }
 
+void write_cracks_vtp(const std::string& path, const RunState& s, const std::vector<CrackFigures>& cracks) {
+  std::vector<double> pts, nucleation, length, opening, area;
+  std::vector<std::int64_t> conn, offsets;
+  std::vector<std::int32_t> id, markers;
+  std::int64_t base = 0;
+  for (const auto& c : cracks) {
+    const Front& f = s.fronts[c.front];
+    const std::int64_t n = std::int64_t(f.size());
+    for (std::int64_t k = 0; k < n; ++k) {
+      pts.insert(pts.end(), {f.x[std::size_t(k)], f.y[std::size_t(k)], 0.0});
+      conn.push_back(base + k);
+    }
+    if (n > 0) conn.push_back(base);  // closed: back to the first marker
+    offsets.push_back(std::int64_t(conn.size()));
+    base += n;
+    id.push_back(c.id);
+    markers.push_back(std::int32_t(c.markers));
+    nucleation.push_back(c.nucleation_time_s);
+    length.push_back(c.length_m);
+    opening.push_back(c.opening_m);
+    area.push_back(c.area_m2);
+  }
+  std::ostringstream os;
+  os << "<?xml version=\"1.0\"?>\n"
+     << "<VTKFile type=\"PolyData\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt64\">\n"
+     << "  <PolyData>\n"
+     << "    <FieldData>\n" << data_array("TIME", "Float64", 1, std::vector<double>{s.header.time}) << "    </FieldData>\n"
+     << "    <Piece NumberOfPoints=\"" << base << "\" NumberOfVerts=\"0\" NumberOfLines=\"" << offsets.size()
+     << "\" NumberOfStrips=\"0\" NumberOfPolys=\"0\">\n"
+     << "      <Points>\n" << data_array("Points", "Float64", 3, pts) << "      </Points>\n"
+     << "      <CellData>\n" << data_array("crack_id", "Int32", 1, id) << data_array("nucleation_time", "Float64", 1, nucleation)
+     << data_array("length", "Float64", 1, length) << data_array("opening", "Float64", 1, opening)
+     << data_array("area", "Float64", 1, area) << data_array("markers", "Int32", 1, markers) << "      </CellData>\n"
+     << "      <Lines>\n" << data_array("connectivity", "Int64", 1, conn) << data_array("offsets", "Int64", 1, offsets)
+     << "      </Lines>\n    </Piece>\n  </PolyData>\n</VTKFile>\n";
+  write_text_atomic(path, os.str());
+}
+
 void write_pvd(const std::string& path, const std::vector<PvdEntry>& entries) {
   std::ostringstream os;
   os.precision(17);

@@ -1,13 +1,15 @@
 #pragma once
 // ParaView files: .vti (grid fields, interior cells and nodes), _fronts.vtu (marker fronts
 // as line cells with per-marker attributes; an unstructured grid, so that meshio reads it
-// too), .pvd (time index). r on x, z on y.
+// too), _cracks.vtp (crack loops as closed polylines with their figures per crack), .pvd
+// (time index). r on x, z on y.
 // VTK XML with inline base64 binary data; every file is written atomically, so a .pvd is
 // valid after every write.
 #include <string>
 #include <vector>
 
 #include "core/run_state.hpp"
+#include "postprocess/metrics/cracks.hpp"
 #include "postprocess/named_values.hpp"
 
 namespace crater {
@@ -25,6 +27,12 @@ void write_vti(const std::string& path, const RunState& s, const VtiExtras& extr
 // The marker fronts as line cells (.vtu), one per link, with the front index per cell and
 // per marker and the per-marker attributes every front carries.
 void write_fronts_vtu(const std::string& path, const RunState& s);
+
+// The cracks (postprocess/metrics/cracks.hpp) as closed polylines (.vtp), the markers as
+// stored (those beyond a mirror side included), one cell per crack with its figures:
+// crack_id, nucleation_time (s, NaN: unknown), length (m), opening (m), area (m^2),
+// markers. No cracks: an empty file with the same arrays.
+void write_cracks_vtp(const std::string& path, const RunState& s, const std::vector<CrackFigures>& cracks);
 
 struct PvdEntry {
   double time;

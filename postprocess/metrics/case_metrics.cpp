@@ -5,6 +5,8 @@
 
 #include "core/errors.hpp"
 #include "postprocess/metrics/conservation.hpp"
+#include "postprocess/metrics/cracks.hpp"
+#include "postprocess/metrics/fragments.hpp"
 #include "postprocess/metrics/impact_1d.hpp"
 #include "postprocess/metrics/materials_budget.hpp"
 #include "postprocess/metrics/spall_1d.hpp"
@@ -48,6 +50,8 @@ void CaseMetrics::add_level(Json& metrics, const RunFolder& run, const RunState&
   if (b.has_wall) metrics["boundary_walls"] = boundary_walls_json(b);
   metrics["conservation"] = conservation_json(b);
   metrics["materials_geometry"] = materials_budget_geometry(b);
+  metrics["cracks"] = cracks_json(final);
+  metrics["fragments"] = fragments_json(final);
   const Grid& g = final.grid();
   LevelFigures lf;
   lf.cells = {g.cells[0], g.cells[1]};

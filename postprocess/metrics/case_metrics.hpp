@@ -1,6 +1,7 @@
 #pragma once
 // What crater-post measures in a multimaterial run beyond the fronts' kinematic figures:
-// the materials' budgets of every level (always), and the figures of a metrics family that
+// the materials' budgets of every level (always), the cracks and fragments of its last
+// checkpoint (always: metrics/cracks.hpp, metrics/fragments.hpp), and the figures of a metrics family that
 // crater-post --metrics NAME asks for:
 //   taylor   the Taylor cylinder (postprocess/metrics/taylor.hpp): per level the final
 //            length, footprint, budgets and outline_<nx>x<ny>.csv; the convergence table

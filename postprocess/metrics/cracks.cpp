@@ -1,0 +1,118 @@
+#include "postprocess/metrics/cracks.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <limits>
+
+namespace crater {
+
+int crack_number(const std::string& name) {
+  const std::string tag = ".crack";
+  const auto p = name.rfind(tag);
+  if (p == std::string::npos) return -1;
+  const std::string digits = name.substr(p + tag.size());
+  if (digits.empty() || digits.size() > 9 ||
+      !std::all_of(digits.begin(), digits.end(), [](char c) { return c >= '0' && c <= '9'; }))
+    return -1;
+  return std::atoi(digits.c_str());
+}
+
+namespace {
+
+// Keeps the part of the loop where s * (coordinate[axis] - bound) >= 0.
+void clip_side(std::vector<double>& x, std::vector<double>& y, int axis, double bound, double s) {
+  std::vector<double> ox, oy;
+  const std::size_t n = x.size();
+  auto coord = [&](std::size_t k) { return axis == 0 ? x[k] : y[k]; };
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t l = (k + 1) % n;
+    const double dk = s * (coord(k) - bound), dl = s * (coord(l) - bound);
+    if (dk >= 0) ox.push_back(x[k]), oy.push_back(y[k]);
+    if ((dk >= 0) != (dl >= 0)) {
+      const double t = dk / (dk - dl);
+      double cx = x[k] + t * (x[l] - x[k]), cy = y[k] + t * (y[l] - y[k]);
+      (axis == 0 ? cx : cy) = bound;  // exactly on the side, so that the side's edges are found
+      ox.push_back(cx), oy.push_back(cy);
+    }
+  }
+  x.swap(ox), y.swap(oy);
+}
+
+// Whether the edge (a, b) runs along a side of the grid's box.
+bool along_side(const Grid& g, double xa, double ya, double xb, double yb) {
+  const double tol = 1e-9 * g.hmin();
+  auto on = [tol](double u, double v, double bound) { return std::fabs(u - bound) <= tol && std::fabs(v - bound) <= tol; };
+  return on(xa, xb, g.lower[0]) || on(xa, xb, g.upper[0]) || on(ya, yb, g.lower[1]) || on(ya, yb, g.upper[1]);
+}
+
+}  // namespace
+
+void clip_to_box(const Grid& g, std::vector<double>& x, std::vector<double>& y) {
+  for (int axis = 0; axis < 2 && !x.empty(); ++axis) {
+    clip_side(x, y, axis, g.lower[axis], 1.0);
+    if (!x.empty()) clip_side(x, y, axis, g.upper[axis], -1.0);
+  }
+}
+
+CrackFigures crack_figures(const Front& f, const Grid& g) {
+  CrackFigures c;
+  c.name = f.name;
+  c.body = f.body;
+  c.id = crack_number(f.name);
+  c.markers = f.size();
+  c.nucleation_time_s = std::numeric_limits<double>::quiet_NaN();
+  for (const auto& [name, values] : f.attributes)
+    if (name == "nucleation_time")
+      for (double t : values)
+        if (std::isfinite(t) && !(t >= c.nucleation_time_s)) c.nucleation_time_s = t;
+  std::vector<double> x = f.x, y = f.y;
+  clip_to_box(g, x, y);
+  const std::size_t n = x.size();
+  double perimeter = 0, twice_area = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t l = (k + 1) % n;
+    twice_area += x[k] * y[l] - x[l] * y[k];
+    if (!along_side(g, x[k], y[k], x[l], y[l])) perimeter += std::hypot(x[l] - x[k], y[l] - y[k]);
+  }
+  c.length_m = 0.5 * perimeter;
+  c.area_m2 = 0.5 * twice_area;
+  c.opening_m = c.length_m > 0 ? c.area_m2 / c.length_m : 0.0;
+  return c;
+}
+
+std::vector<CrackFigures> cracks_of(const RunState& s) {
+  std::vector<CrackFigures> out;
+  for (std::size_t k = 0; k < s.fronts.size(); ++k)
+    if (s.fronts[k].crack) {
+      out.push_back(crack_figures(s.fronts[k], s.grid()));
+      out.back().front = k;
+    }
+  return out;
+}
+
+Json cracks_json(const RunState& s) {
+  const auto cracks = cracks_of(s);
+  Json j = Json::object(), list = Json::array();
+  double total = 0;
+  for (const auto& c : cracks) {
+    Json one = Json::object();
+    one["name"] = c.name;
+    one["body"] = c.body;
+    one["id"] = c.id;
+    one["markers"] = c.markers;
+    one["length_mm"] = 1e3 * c.length_m;
+    one["opening_mm"] = 1e3 * c.opening_m;
+    one["area_mm2"] = 1e6 * c.area_m2;
+    one["nucleation_time_us"] = 1e6 * c.nucleation_time_s;  // null where unknown (NaN)
+    list.push(one);
+    total += c.length_m;
+  }
+  j["time_s"] = s.header.time;
+  j["count"] = cracks.size();
+  j["total_length_mm"] = 1e3 * total;
+  j["list"] = list;
+  return j;
+}
+
+}  // namespace crater
