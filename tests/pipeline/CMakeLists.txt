@@ -40,3 +40,11 @@ add_test(NAME pipeline.bench_smoke
          COMMAND ${SYSTEM_PYTHON} ${PROJECT_SOURCE_DIR}/bench/run_bench.py --bin ${CRATER_BIN} --quick
                  --out ${CMAKE_CURRENT_BINARY_DIR}/bench_smoke)
 set_tests_properties(pipeline.bench_smoke PROPERTIES ENVIRONMENT "OMP_WAIT_POLICY=passive")
+
+# crater-post's cracks and fragments: a cylinder cut in two by a crack added to a
+# checkpoint (metrics.cracks, two fragments, cracks.csv, the _cracks.vtp read back by VTK),
+# and two intact bodies (one fragment each); the fragments' mass against the budget's.
+add_test(NAME pipeline.cracks_post
+         COMMAND ${SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/cracks_post.py --bin ${CRATER_BIN}
+                 --scenes ${CMAKE_CURRENT_SOURCE_DIR} --work ${CMAKE_CURRENT_BINARY_DIR}/cracks_post)
+set_tests_properties(pipeline.cracks_post PROPERTIES ENVIRONMENT "OMP_WAIT_POLICY=passive;OMP_NUM_THREADS=2")
