@@ -63,6 +63,19 @@ int self_intersections(const Front& f) {
   return count;
 }
 
+// Area where inside(x, y) holds in the square [-half, half]^2, from a 1000^2 lattice of
+// cell centres (cells of ~5e-3): 1.6e-4 off the area of the 5-loop chain (length 13).
+template <class Inside>
+double sampled_area(Inside inside, double half) {
+  const int n = 1000;
+  const double w = 2 * half / n;
+  long count = 0;
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) count += inside(-half + (i + 0.5) * w, -half + (j + 0.5) * w);
+  return count * w * w;
+}
+const double kSampling = 1e-3;
+
 Front joined_pair(double r, double spacing) {
   Front a = crack_loop("a", "plate", 0, 0, r, spacing), b = crack_loop("b", "plate", 1.2 * r, 0, r, spacing);
   Front out;
@@ -179,4 +192,200 @@ TEST(CrackLoops, RowOfFailedVerticesMergesIntoOneLoop) {
     EXPECT_LT(area, hi);
     for (int k = 0; k < 6; ++k) EXPECT_TRUE(point_inside(u, 0.01 + k * h, 0.02)) << k;
   }
+}
+
+TEST(CrackLoops, ChainAcrossTheAxisMergesLikeAnyOther) {
+  // The first loop sits on the axis (markers at x < 0: the crack's mirror image there);
+  // the same chain shifted off the axis must merge into the same outline, shifted.
+  const double h = 1e-3, r = 0.55 * h, shift = 7 * h;
+  std::vector<Front> on_axis, off_axis;
+  for (int k = 0; k < 3; ++k) {
+    on_axis.push_back(crack_loop("c" + std::to_string(k), "plate", k * h, 0.02, r, h / 8));
+    off_axis.push_back(crack_loop("c" + std::to_string(k), "plate", shift + k * h, 0.02, r, h / 8));
+  }
+  EXPECT_EQ(merge_all(on_axis, 0.25 * h), 2);
+  EXPECT_EQ(merge_all(off_axis, 0.25 * h), 2);
+  ASSERT_EQ(on_axis.size(), 1u);
+  ASSERT_EQ(off_axis.size(), 1u);
+  const Front &u = on_axis[0], &v = off_axis[0];
+  ASSERT_EQ(u.size(), v.size());
+  for (std::size_t k = 0; k < u.size(); ++k) {
+    EXPECT_NEAR(u.x[k] + shift, v.x[k], 1e-15) << k;
+    EXPECT_NEAR(u.y[k], v.y[k], 1e-15) << k;
+  }
+  EXPECT_LT(*std::min_element(u.x.begin(), u.x.end()), -0.5 * h);
+  EXPECT_NEAR(polygon_area(u) / polygon_area(v), 1.0, 1e-9);
+  EXPECT_TRUE(point_inside(u, -0.4 * h, 0.02));
+  EXPECT_EQ(self_intersections(u), 0);
+}
+
+TEST(CrackLoops, KeptMarkersKeepTheirAttributes) {
+  const double r = 1.0;
+  Front a = crack_loop("a", "p", 0, 0, r, 0.1, {{"nucleation_time", 1.0}, {"label", 7}});
+  Front b = crack_loop("b", "p", 1.2 * r, 0, r, 0.1, {{"label", 8}, {"nucleation_time", 2.0}});
+  Front out;
+  ASSERT_EQ(merge_loops(a, b, 0.1, out), LoopMerge::joined);
+  ASSERT_EQ(out.attributes.size(), 2u);
+  EXPECT_EQ(out.attributes[0].first, "nucleation_time");  // a's order
+  EXPECT_EQ(out.attributes[1].first, "label");
+  std::size_t from_a = 0, a_inside_b = 0;
+  for (std::size_t k = 0; k < a.size(); ++k) a_inside_b += point_inside(b, a.x[k], a.y[k]);
+  for (std::size_t k = 0; k < out.size(); ++k) {
+    const bool of_a = std::fabs(std::hypot(out.x[k], out.y[k]) - r) < 1e-12;
+    from_a += of_a;
+    EXPECT_EQ(out.attributes[0].second[k], of_a ? 1.0 : 2.0) << k;
+    EXPECT_EQ(out.attributes[1].second[k], of_a ? 7.0 : 8.0) << k;
+  }
+  EXPECT_EQ(from_a, a.size() - a_inside_b);
+  EXPECT_GT(a_inside_b, 0u);
+  // Through merge_all, nucleation time k on the loop of vertex k.
+  std::vector<Front> row;
+  for (int k = 0; k < 4; ++k)
+    row.push_back(crack_loop("c" + std::to_string(k), "p", k, 0, 0.55, 0.1, {{"nucleation_time", double(k)}}));
+  ASSERT_EQ(merge_all(row, 0.2), 3);
+  const Front& u = row[0];
+  for (std::size_t m = 0; m < u.size(); ++m) {
+    const double t = u.attributes[0].second[m];
+    EXPECT_NEAR(std::hypot(u.x[m] - t, u.y[m]), 0.55, 1e-12) << m;  // on the circle of vertex t
+  }
+}
+
+TEST(CrackLoops, DifferentAttributesThrow) {
+  const Front a = crack_loop("first", "p", 0, 0, 1, 0.1, {{"nucleation_time", 1.0}});
+  const Front b = crack_loop("second", "p", 1.2, 0, 1, 0.1, {{"damage", 1.0}});
+  const Front c = crack_loop("third", "p", 1.2, 0, 1, 0.1);
+  Front out;
+  try {
+    merge_loops(a, b, 0.1, out);
+    FAIL() << "no error";
+  } catch (const RunError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("'first'"), std::string::npos) << what;
+    EXPECT_NE(what.find("'second'"), std::string::npos) << what;
+  }
+  EXPECT_THROW(merge_loops(a, c, 0.1, out), RunError);
+}
+
+TEST(CrackLoops, MergeAllIsDeterministicAndKeepsOrder) {
+  // Loops in no spatial order, plus one far away that stays alone in its place.
+  const double xs[] = {3, 0, 5, 1, 100, 2, 4};
+  std::vector<Front> cracks;
+  for (int k = 0; k < 7; ++k)
+    cracks.push_back(crack_loop("c" + std::to_string(k), "p", xs[k], 0, 0.55, 0.1, {{"nucleation_time", xs[k]}}));
+  std::vector<Front> again = cracks;
+  EXPECT_EQ(merge_all(cracks, 0.2), 5);
+  EXPECT_EQ(merge_all(again, 0.2), 5);
+  ASSERT_EQ(cracks.size(), 2u);
+  EXPECT_EQ(cracks[0].name, "c0");
+  EXPECT_EQ(cracks[1].name, "c4");
+  EXPECT_EQ(cracks[0].x, again[0].x);
+  EXPECT_EQ(cracks[0].y, again[0].y);
+  EXPECT_EQ(cracks[0].attributes, again[0].attributes);
+  EXPECT_EQ(self_intersections(cracks[0]), 0);
+  EXPECT_NEAR(polygon_area(cracks[0]) / row_union_area(6, 0.55, 1.0), 1.0, 0.01);
+}
+
+TEST(CrackLoops, TwoHundredLoopsAlongALine) {
+  // Timing figure (printed): 200 loops of 14 markers, overlapping (h apart) or bridged
+  // (1.3 h apart: gap 0.2 h, merge distance 0.25 h).
+  const double h = 1.0, r = 0.55 * h;
+  for (const double pitch : {1.0, 1.3}) {
+    std::vector<Front> cracks;
+    for (int k = 0; k < 200; ++k)
+      cracks.push_back(crack_loop("c" + std::to_string(k), "p", k * pitch * h, 0, r, h / 4));
+    const auto t0 = std::chrono::steady_clock::now();
+    const int merges = merge_all(cracks, 0.25 * h);
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::printf("merge_all: 200 loops %.1f h apart: %d merges, %zu markers, %.3f s\n", pitch,
+                merges, cracks[0].size(), s);
+    EXPECT_EQ(merges, 199);
+    ASSERT_EQ(cracks.size(), 1u);
+    EXPECT_EQ(self_intersections(cracks[0]), 0);
+    EXPECT_GT(polygon_area(cracks[0]), 0.0);
+  }
+}
+
+TEST(CrackLoops, CrossingChainsJoinAcrossFourCrossings) {
+  // A horizontal and a vertical chain (a plus sign) cross at four points: each loses a
+  // run of markers on either side, two arcs each, linked by the nearest-first-marker rule.
+  std::vector<Front> h, v;
+  for (int k = -2; k <= 2; ++k) {
+    h.push_back(crack_loop("h" + std::to_string(k + 2), "p", k, 0, 0.55, 0.1));
+    v.push_back(crack_loop("v" + std::to_string(k + 2), "p", 0.1, k + 0.05, 0.55, 0.1));
+  }
+  ASSERT_EQ(merge_all(h, 0.2), 4);
+  ASSERT_EQ(merge_all(v, 0.2), 4);
+  Front u;
+  ASSERT_EQ(merge_loops(h[0], v[0], 0.2, u), LoopMerge::joined);
+  EXPECT_EQ(self_intersections(u), 0);
+  for (int k = -2; k <= 2; ++k) {
+    EXPECT_TRUE(point_inside(u, k, 0)) << k;
+    EXPECT_TRUE(point_inside(u, 0.1, k + 0.05)) << k;
+  }
+  const double sampled = sampled_area([&](double x, double y) {
+    return point_inside(h[0], x, y) || point_inside(v[0], x, y);
+  }, 2.6);
+  EXPECT_NEAR(sampled_area([&](double x, double y) { return point_inside(h[0], x, y); }, 2.6),
+              polygon_area(h[0]), kSampling);  // the sampler itself
+  const double fill = polygon_area(u) - sampled;
+  std::printf("plus: area - sampled union of the polygons %.2e\n", fill);
+  // The union of the polygons plus the notches that the 4 links across the crossings fill:
+  // triangles of two sides <= s, < s^2 / 2 each (measured 0.0084 in all).
+  const double s = 2 * kPi * 0.55 / 35;
+  EXPECT_GT(fill, -kSampling);
+  EXPECT_LT(fill, 4 * 0.5 * s * s);
+}
+
+TEST(CrackLoops, RingDropsTheEnclosedHole) {
+  // 12 loops on a circle of radius R (neighbours 0.99 apart): the last merge closes the
+  // ring, the material inside it is enclosed by both loops and becomes void too.
+  const double R = 12 / (2 * kPi), r = 0.55;
+  std::vector<Front> ring;
+  for (int k = 0; k < 12; ++k) {
+    const double t = 2 * kPi * k / 12;
+    ring.push_back(crack_loop("c" + std::to_string(k), "p", R * std::cos(t), R * std::sin(t), r, 0.1));
+  }
+  const std::vector<Front> seeds = ring;
+  ASSERT_EQ(merge_all(ring, 0.2), 11);
+  ASSERT_EQ(ring.size(), 1u);
+  const Front& u = ring[0];
+  EXPECT_EQ(self_intersections(u), 0);
+  EXPECT_TRUE(point_inside(u, 0, 0));
+  // The loops' union with the disk of radius R: the polygons and the hole they enclose.
+  const double sampled = sampled_area([&](double x, double y) {
+    if (std::hypot(x, y) < R) return true;
+    for (int k = 0; k < 12; ++k)
+      if (point_inside(seeds[k], x, y)) return true;
+    return false;
+  }, R + r);
+  const double fill = polygon_area(u) - sampled;
+  std::printf("ring: area %.5f, area - sampled union of polygons and hole %.2e\n", polygon_area(u), fill);
+  // 12 outer crossings (the 12 inner ones went with the hole): < 12 s^2 / 2 (measured 0.0147).
+  const double s = 2 * kPi * r / 35;
+  EXPECT_GT(fill, -kSampling);
+  EXPECT_LT(fill, 12 * 0.5 * s * s);
+}
+
+TEST(CrackLoops, ShallowOverlapThroughOneLink) {
+  // A fine loop pokes 0.05 through the middle of a link of a coarse one (8 markers): no
+  // marker of the coarse loop lies inside the fine one, so that link breaks the coarse
+  // loop's outline and the union detours along the fine loop there.
+  const Front a = crack_loop("a", "p", 0, 0, 1, 10.0);
+  ASSERT_EQ(a.size(), 8u);
+  const double t = kPi / 8, d = std::cos(t) + 0.15, rb = 0.2, sb = 0.02;
+  const Front b = crack_loop("b", "p", d * std::cos(t), d * std::sin(t), rb, sb);
+  for (std::size_t k = 0; k < a.size(); ++k) ASSERT_FALSE(point_inside(b, a.x[k], a.y[k]));
+  Front u;
+  ASSERT_EQ(merge_loops(a, b, 0.1, u), LoopMerge::joined);
+  EXPECT_EQ(self_intersections(u), 0);
+  const double sampled = sampled_area([&](double x, double y) {
+    return point_inside(a, x, y) || point_inside(b, x, y);
+  }, 1.2);
+  const double fill = polygon_area(u) - sampled;
+  std::printf("shallow: area %.5f, area - sampled union of the polygons %.2e\n", polygon_area(u), fill);
+  // Two filled notches, triangles of base <= a's link and height <= b's spacing (measured
+  // 8.9e-4 in all).
+  const double link = 2 * std::sin(kPi / 8);
+  EXPECT_GT(fill, -kSampling);
+  EXPECT_LT(fill, 2 * 0.5 * link * sb);
 }
