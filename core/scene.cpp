@@ -302,7 +302,7 @@ void parse_hydro_sections(SceneTable& top, Scene& s) {
   s.scheme = parse_scheme(top.table("scheme"));
 }
 
-// [scheme], [interfaces] and [diagnostics]: multimaterial scenes (void where no body is: no
+// [scheme], [interfaces], [cracks] and [diagnostics]: multimaterial scenes (void where no body is: no
 // ambient).
 void parse_multimaterial_sections(SceneTable& top, Scene& s) {
   s.scheme = parse_scheme(top.table("scheme"));
@@ -320,6 +320,19 @@ void parse_multimaterial_sections(SceneTable& top, Scene& s) {
   s.interfaces.free_surface_velocity =
       f.choice_or("free_surface_velocity", {"extrapolated", "ghost"}, "extrapolated");
   f.finish();
+  SceneTable c = top.table("cracks");
+  s.cracks.enabled = c.boolean_or("enabled", false);
+  s.cracks.nucleation_radius_cells = c.positive_or("nucleation_radius_cells", dim::none, 0.15);
+  if (s.cracks.nucleation_radius_cells < 0.1 || s.cracks.nucleation_radius_cells >= 0.5)
+    c.fail("nucleation_radius_cells", "must lie in [0.1, 0.5) cells (the failed vertex outside its loop's body, its neighbours inside, "
+           "8 markers farther apart than the tracker merges)");
+  s.cracks.merge_distance_cells = c.positive_or("merge_distance_cells", dim::none, 1.25);
+  if (s.cracks.merge_distance_cells >= 2.0 - 2.0 * s.cracks.nucleation_radius_cells)
+    c.fail("merge_distance_cells", "must be below 2 - 2 nucleation_radius_cells (loops two cells apart have an intact vertex "
+           "between them)");
+  s.cracks.shield_cells = c.quantity_or("shield_cells", dim::none, 5.0);
+  if (s.cracks.shield_cells < 0 || s.cracks.shield_cells > 10) c.fail("shield_cells", "must lie in [0, 10] cells");
+  c.finish();
   SceneTable d = top.table("diagnostics");
   s.diagnostics.step_budgets = d.boolean_or("step_budgets", false);
   d.finish();

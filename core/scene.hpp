@@ -119,6 +119,28 @@ struct InterfaceSpec {
   std::string correction = "none";
 };
 
+// [cracks]: crack growth by marker loops (solve/multimaterial/cracks.hpp; the paper's
+// section 3.3): a vertex whose material has failed gets a closed loop of markers, a void
+// cut out of its body; loops that come close are joined into one crack.
+struct CrackSpec {
+  bool enabled = false;
+  // Radius of a new loop around a failed vertex, in cells: the failed vertex lies outside
+  // its body, its neighbours (a cell away) inside; small, so that the loop takes little out
+  // of the material (0.15: 0.07 of a cell's area) and opens with the motion of its faces; at
+  // least 0.1, so that its 8 markers lie farther apart than the tracker's merge length
+  // (h/16 by default).
+  double nucleation_radius_cells = 0.15;
+  // Loops closer than this (cells) are joined into one crack: 1.25 joins the loops of two
+  // failed vertices next to each other (gap 0.7 h at the default radius) or diagonal
+  // (1.11 h), never two with an intact vertex between them (1.7 h).
+  double merge_distance_cells = 1.25;
+  // A failed vertex alongside a crack, within this many cells of its faces, is shielded:
+  // the crack has relieved it (damaged material of a face, not a new crack). Ahead of a
+  // crack's end it is not: the crack grows there. Without it, spall-1d at 10 cells/mm
+  // grew four parallel cracks through its 0.8 mm band of failed vertices.
+  double shield_cells = 5.0;
+};
+
 // [diagnostics]: what a run writes beyond its checkpoints, for the developers' probes.
 struct DiagnosticsSpec {
   // step_budgets.csv beside the checkpoints: per step and material the budget changes of
@@ -141,6 +163,7 @@ struct Scene {
   std::optional<FlowState> inflow;
   SchemeSpec scheme;
   InterfaceSpec interfaces;
+  CrackSpec cracks;
   DiagnosticsSpec diagnostics;
   OutputSpec output;
   SolverSpec solver;

@@ -56,6 +56,10 @@ void FrontMotion::advance(std::vector<Front>& fronts, const std::vector<Material
     for (std::size_t f = 0; f < fronts.size(); ++f)
       for (int b : mats[q].bodies)
         if (fronts[f].body == body_names_[std::size_t(b)]) {
+          if (fronts[f].crack) {
+            advance_crack(fronts[f], mats[q], dt);
+            continue;
+          }
           mine.push_back(std::move(fronts[f]));
           where.push_back(f);
         }
@@ -63,6 +67,40 @@ void FrontMotion::advance(std::vector<Front>& fronts, const std::vector<Material
     for (std::size_t k = 0; k < mine.size(); ++k) fronts[where[k]] = std::move(mine[k]);
   }
   keep_in_grid(fronts, t + dt);
+}
+
+// Each marker with the velocity of the material one cell along the loop's outward normal
+// (the mean of its two links' normals; a crack's inside is the void, so outward points
+// into the material), probed at the end of the step (the state the march just made),
+// through a mirror side by its image. Then the tracker's reseeding.
+void FrontMotion::advance_crack(Front& f, const Material& m, double dt) const {
+  const Grid& g = grid_;
+  const double d = g.hmin();
+  const std::size_t n = f.size();
+  if (n < 3) return;
+  std::vector<double> u(n, 0.0), v(n, 0.0);
+  double w[kMaxComponents];
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t a = (k + n - 1) % n, b = (k + 1) % n;
+    double nx = 0.0, ny = 0.0;
+    for (std::size_t l : {a, k}) {
+      const std::size_t r = (l + 1) % n;
+      const double dx = f.x[r] - f.x[l], dy = f.y[r] - f.y[l], len = std::hypot(dx, dy);
+      if (len > 0.0) nx += dy / len, ny -= dx / len;
+    }
+    (void)b;
+    const double nn = std::hypot(nx, ny);
+    if (!(nn > 0.0)) continue;
+    double px = f.x[k] + d * nx / nn, py = f.y[k] + d * ny / nn, su = 1.0, sv = 1.0;
+    if (sides_.mirror[0] && px < g.lower[0]) px = 2 * g.lower[0] - px, su = -1.0;
+    if (sides_.mirror[1] && px > g.upper[0]) px = 2 * g.upper[0] - px, su = -1.0;
+    if (sides_.mirror[2] && py < g.lower[1]) py = 2 * g.lower[1] - py, sv = -1.0;
+    if (sides_.mirror[3] && py > g.upper[1]) py = 2 * g.upper[1] - py, sv = -1.0;
+    if (!probe(g, m, px, py, w)) continue;
+    u[k] = su * w[1], v[k] = sv * w[2];
+  }
+  for (std::size_t k = 0; k < n; ++k) f.x[k] += dt * u[k], f.y[k] += dt * v[k];
+  tracker_->reseed(f);
 }
 
 // Markers stay inside the grid (a wall or the axis is a mirror: nothing crosses it), and

@@ -11,6 +11,12 @@
 // mass on the coarse Taylor cylinder at 20 x 52, against 0.52 % with a straight line and
 // 0.19 % with the parabola). On the axis and on walls the normal velocity of the fronts
 // is zero, and markers on a wall stay on it.
+//
+// A crack's markers move with the material on their own face: the velocity probed one cell
+// along the loop's outward normal, inside the material (advance_crack). Both faces of a
+// crack thinner than two cells see the same ghost vertices between them, so a velocity
+// interpolated from the vertices moved both with the mean of the two and the crack
+// never opened.
 #include <memory>
 #include <vector>
 
@@ -34,6 +40,7 @@ class FrontMotion {
 
  private:
   void keep_in_grid(std::vector<Front>& fronts, double t_end) const;
+  void advance_crack(Front& f, const Material& m, double dt) const;
 
   Grid grid_;
   SideRules sides_;

@@ -47,7 +47,7 @@ class GhostFluidCoupling final : public InterfaceCoupling {
   GhostFluidCoupling(const Scene& scene, const Grid& grid)
       : grid_(grid), band_cells_(scene.interfaces.band_cells), friction_(scene.interfaces.friction),
         separation_(scene.interfaces.separation), mirror_free_(scene.interfaces.free_surface == "mirror"),
-        nonlinear_(scene.interfaces.riemann == "nonlinear") {}
+        nonlinear_(scene.interfaces.riemann == "nonlinear"), thin_voids_(scene.cracks.enabled) {}
 
   std::string name() const override { return "ghost_fluid"; }
   double interface_power(std::size_t k) const override { return k < power_.size() ? power_[k] : 0.0; }
@@ -61,10 +61,12 @@ class GhostFluidCoupling final : public InterfaceCoupling {
 
  private:
   void fill_material(std::vector<Material>& mats, std::size_t k, CouplingCounts& n);
+  bool thin_void_ghost(const Material& m, int i, int j, double* out) const;
 
   Grid grid_;
   double band_cells_, friction_;
   bool separation_, mirror_free_, nonlinear_;
+  bool thin_voids_;  // scenes with cracks: thin_void_ghost (others keep the mirror there)
   std::vector<double> power_;  // per material, from the last fill
 };
 
@@ -94,7 +96,7 @@ void GhostFluidCoupling::fill_material(std::vector<Material>& mats, std::size_t 
   auto& V = m.solver->vertices();
   double Ud[kMaxComponents];
   m.physics->to_conserved(m.dormant.data(), Ud);
-  long contacts = 0, frees = 0, repaired = 0, acoustic = 0;
+  long contacts = 0, frees = 0, repaired = 0, acoustic = 0, thin = 0;
   // The interface power on m as a level-set surface integral, sum of t.u* delta(phi) dV over
   // the contact ghosts within the budgets' Heaviside width (one side of the smoothed delta,
   // hence the factor 2): the same smoothing as the budgets' content. Each pair of materials
@@ -110,7 +112,7 @@ void GhostFluidCoupling::fill_material(std::vector<Material>& mats, std::size_t 
   m.free_ghost.assign(g.node_count(), 0);
   // Writes only vertices outside m's region and reads only vertices inside it (probes),
   // so the order of the vertices does not matter and threads give the same result.
-#pragma omp parallel for schedule(dynamic, 4) reduction(+ : contacts, frees, repaired, acoustic, power[:nm])
+#pragma omp parallel for schedule(dynamic, 4) reduction(+ : contacts, frees, repaired, acoustic, thin, power[:nm])
   for (int j = 0; j <= g.cells[1]; ++j) {
     double wa[kMaxComponents], wb[kMaxComponents], wg[kMaxComponents], U[kMaxComponents];
     for (int i = 0; i <= g.cells[0]; ++i) {
@@ -124,6 +126,12 @@ void GhostFluidCoupling::fill_material(std::vector<Material>& mats, std::size_t 
       // rest still holds it), which took 9-15 % of a Taylor step as a whole-grid reset.
       if (ph >= band) {
         if (m.solver->may_have_marched(i, j)) put(Ud);
+        continue;
+      }
+      if (thin_voids_ && thin_void_ghost(m, i, j, wg)) {
+        m.physics->to_conserved(wg, U);
+        put(U);
+        ++frees, ++thin;
         continue;
       }
       double nx = (m.phi[g.node(i + 1, j)] - m.phi[g.node(i - 1, j)]) / (2 * g.h(0));
@@ -216,6 +224,56 @@ void GhostFluidCoupling::fill_material(std::vector<Material>& mats, std::size_t 
   n.free += frees;
   n.repaired += repaired;
   n.acoustic += acoustic;
+  n.thin += thin;
+}
+
+// A ghost vertex with its own material on two opposite sides (i - 1 and i + 1, or j - 1 and
+// j + 1) lies in a void thinner than two cells: a crack that has just opened. No mirror
+// image serves both faces (a mirror of one face pushed the other: at spall-1d's first
+// crack the dormant state at rest that such vertices had taken threw the faces at +-400 m/s
+// off their speed). It takes the mean state of its neighbours inside with no traction
+// across the void, along the normal in which the level set falls off most steeply on
+// both sides (the most negative curvature of phi): neither face is held or pulled by it.
+bool GhostFluidCoupling::thin_void_ghost(const Material& m, int i, int j, double* out) const {
+  const Grid& g = grid_;
+  const auto& phi = m.phi;
+  auto in = [&](int a, int b) { return phi[g.node(a, b)] < 0.0; };
+  const bool across_x = i > 0 && i < g.cells[0] && in(i - 1, j) && in(i + 1, j);
+  const bool across_y = j > 0 && j < g.cells[1] && in(i, j - 1) && in(i, j + 1);
+  if (!across_x && !across_y) return false;
+  const InterfacePhysics& A = *m.iface;
+  const auto& V = m.solver->vertices();
+  const int nc = A.components(), nw = A.primitives();
+  double mean[kMaxComponents] = {}, U[kMaxComponents], w[kMaxComponents];
+  int count = 0;
+  for (int b = std::max(j - 1, 0); b <= std::min(j + 1, g.cells[1]); ++b)
+    for (int a = std::max(i - 1, 0); a <= std::min(i + 1, g.cells[0]); ++a) {
+      if (!in(a, b)) continue;
+      const std::size_t q = g.node(a, b);
+      for (int c = 0; c < nc; ++c) U[c] = V.U[c][q];
+      m.physics->to_primitive(U, w);
+      for (int c = 0; c < nw; ++c) mean[c] += w[c];
+      ++count;
+    }
+  if (count == 0) return false;
+  for (int c = 0; c < nw; ++c) mean[c] /= count;
+  const double p0 = phi[g.node(i, j)];
+  const double hx = g.h(0), hy = g.h(1);
+  const double pxx = (phi[g.node(i + 1, j)] - 2 * p0 + phi[g.node(i - 1, j)]) / (hx * hx);
+  const double pyy = (phi[g.node(i, j + 1)] - 2 * p0 + phi[g.node(i, j - 1)]) / (hy * hy);
+  const double pxy = (phi[g.node(i + 1, j + 1)] - phi[g.node(i + 1, j - 1)] - phi[g.node(i - 1, j + 1)] +
+                      phi[g.node(i - 1, j - 1)]) / (4 * hx * hy);
+  // The eigenvector of the smaller eigenvalue of the Hessian.
+  const double tr = pxx + pyy, disc = std::sqrt(std::max(0.25 * (pxx - pyy) * (pxx - pyy) + pxy * pxy, 0.0));
+  const double lmin = 0.5 * tr - disc;
+  double nx = pxy, ny = lmin - pxx;
+  if (std::hypot(nx, ny) < 1e-12 * (std::fabs(tr) + disc)) nx = lmin - pyy, ny = pxy;
+  double nn = std::hypot(nx, ny);
+  if (!(nn > 0.0)) nx = across_y ? 0.0 : 1.0, ny = across_y ? 1.0 : 0.0, nn = 1.0;
+  nx /= nn, ny /= nn;
+  const double un = mean[1] * nx + mean[2] * ny, ut = -mean[1] * ny + mean[2] * nx;
+  A.with_traction(mean, nx, ny, un, ut, 0.0, 0.0, out);
+  return true;
 }
 
 }  // namespace

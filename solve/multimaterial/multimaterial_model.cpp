@@ -17,6 +17,15 @@ MultiModel::MultiModel(const Scene& scene)
       outflow_(grid_, scheme_boundaries(scene), mats_.size()) {
   if (scene.diagnostics.step_budgets) diagnostics_ = std::make_unique<StepDiagnostics>(scene, grid_);
   if (scene.interfaces.correction == "budget") correction_ = std::make_unique<ConservationCorrection>(grid_);
+  if (scene.cracks.enabled) {
+    // Model only what the scene requires: cracks need a material that can fail.
+    bool any = false;
+    for (const auto& m : mats_) any = any || m.models.damage_model || m.models.void_model;
+    if (!any)
+      throw InputError(scene.path + ": [cracks] enabled = true, but no material of the bodies has a damage model "
+                       "(enable [materials.NAME.damage]) that could fail");
+    cracks_ = std::make_unique<Cracks>(scene, grid_, sides_);
+  }
   build_stages();
 }
 
@@ -50,6 +59,11 @@ void MultiModel::build_stages() {
     level_sets_.project(c.s.fronts, mats_);
     phi_valid_ = true;
   });
+  if (cracks_)
+    add("cracks", [this](StepContext& c) {
+      cracks_->grow(c.s.fronts, mats_, level_sets_, c.t + c.dt);
+      crack_log_.append(cracks_->log_row(c.t + c.dt, double(c.s.header.cycle + 1)));
+    });
   if (correction_)
     add("conservation correction", [this](StepContext& c) {
       std::vector<double> power(mats_.size()), om(mats_.size()), oe(mats_.size());
@@ -92,6 +106,10 @@ std::shared_ptr<MultiModel> MultiModel::attach(RunState& s) {
     }
   m->log_.columns = m->budget_columns();
   s.registry.add_series("multimaterial/budget", m->log_.columns, m->log_.data);
+  if (m->cracks_) {
+    m->crack_log_.columns = Cracks::log_columns();
+    s.registry.add_series("multimaterial/cracks", m->crack_log_.columns, m->crack_log_.data);
+  }
   s.model = m;
   return m;
 }
@@ -135,11 +153,19 @@ void MultiModel::set_initial(RunState& s) {
   // Row 0 of the budget log: the initial state.
   log_.flushed = true;
   log_.append(budget_row(0.0, 0.0, budgets(), outflow_.totals(), outflow_.wall_totals()));
+  if (cracks_) {
+    crack_log_.flushed = true;
+    crack_log_.append(cracks_->log_row(0.0, 0.0));
+  }
 }
 
 void MultiModel::resume_outflow() {
   const auto rows = log_.rows();
   if (!rows.empty()) outflow_.restore(outflow_of_row(rows.back(), mats_.size()), wall_of_row(rows.back(), mats_.size()));
+  if (cracks_) {
+    const auto crows = crack_log_.rows();
+    if (!crows.empty()) cracks_->restore(Cracks::of_row(crows.back()));
+  }
 }
 
 void MultiModel::fill() {

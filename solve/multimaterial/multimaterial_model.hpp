@@ -14,6 +14,7 @@
 //   exchange        coupling.hpp      what a conservative coupling corrects after the march
 //   front motion    front_motion.hpp  the fronts moved with the mean node velocity
 //   level sets      level_sets.hpp    of the moved fronts
+//   cracks          cracks.hpp        loops around failed vertices, joined ([cracks] enabled)
 //   budgets         budgets.hpp       one row of the budget log
 // with the step diagnostics (diagnostics.hpp, [diagnostics] step_budgets) around them
 // when the scene asks for them. What the interfaces gain or lose is measured by make
@@ -29,6 +30,7 @@
 #include "solve/multimaterial/budgets.hpp"
 #include "solve/multimaterial/conservation_correction.hpp"
 #include "solve/multimaterial/coupling.hpp"
+#include "solve/multimaterial/cracks.hpp"
 #include "solve/multimaterial/diagnostics.hpp"
 #include "solve/multimaterial/front_motion.hpp"
 #include "solve/multimaterial/level_sets.hpp"
@@ -79,6 +81,9 @@ class MultiModel final : public ModeModel {
   long repaired_ghosts() const { return repaired_; }
   long acoustic_fallbacks() const { return acoustic_; }
   const ConservationCorrection* correction() const { return correction_.get(); }
+  // Crack growth ([cracks] enabled), or null; its log (/series/multimaterial/cracks).
+  const Cracks* cracks() const { return cracks_.get(); }
+  BudgetLog& crack_log() { return crack_log_; }
   std::vector<std::string> budget_columns() const { return multimaterial::budget_columns(mats_); }
 
  private:
@@ -106,6 +111,8 @@ class MultiModel final : public ModeModel {
   std::unique_ptr<StepDiagnostics> diagnostics_;  // null unless the scene asks
   BudgetLog log_;
   std::unique_ptr<ConservationCorrection> correction_;  // null unless the scene asks
+  std::unique_ptr<Cracks> cracks_;                      // null unless the scene asks
+  BudgetLog crack_log_;                                 // one row per step of cracks_->totals()
   std::vector<std::array<double, 5>> outflow_start_;
   CouplingCounts counts_;
   long repaired_ = 0, acoustic_ = 0;

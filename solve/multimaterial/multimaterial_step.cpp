@@ -23,14 +23,16 @@ class MultiStepper : public Stepper {
     // after every checkpoint of an uninterrupted run.
     model_->resume_outflow();
     model_->log().flushed = true;
+    model_->crack_log().flushed = true;
   }
   double stable_dt(double) const override { return model_->stable_dt(cfl_); }
   void advance(RunState& s, double t, double dt) override { model_->step(s, t, dt); }
   void fill_fields(RunState& s, double) const override {
     model_->project(s, true);
     model_->log().flushed = true;
+    model_->crack_log().flushed = true;
   }
-  std::string norm(const RunState&) const override {
+  std::string norm(const RunState& s) const override {
     std::string out;
     const auto b = model_->budgets();
     char buf[160];
@@ -41,6 +43,12 @@ class MultiStepper : public Stepper {
     if (model_->repaired_ghosts() > 0 || model_->acoustic_fallbacks() > 0) {
       std::snprintf(buf, sizeof buf, "  repaired ghosts %ld, acoustic fallbacks %ld", model_->repaired_ghosts(),
                     model_->acoustic_fallbacks());
+      out += buf;
+    }
+    if (const auto* k = model_->cracks()) {
+      const auto& c = k->totals();
+      std::snprintf(buf, sizeof buf, "  cracks %ld (%.0f loops, %.0f joined; handed over %.3e kg)", k->cracks(s.fronts),
+                    c.nucleated, c.joined, c.mass_handed);
       out += buf;
     }
     if (const auto* c = model_->correction()) {
@@ -56,10 +64,17 @@ class MultiStepper : public Stepper {
     for (const auto& m : model_->materials()) out += " " + m.name + " (" + m.physics->name() + ")";
     char buf[256];
     std::snprintf(buf, sizeof buf, "\n  interfaces: coupling %s, band %.3g cells, friction %.3g, separation %s, free surface %s, "
-                  "free-surface velocity %s, Riemann problem %s\n  step:", f.coupling.c_str(), f.band_cells, f.friction,
+                  "free-surface velocity %s, Riemann problem %s", f.coupling.c_str(), f.band_cells, f.friction,
                   f.separation ? "on" : "off", f.free_surface.c_str(), f.free_surface_velocity.c_str(),
                   f.riemann.c_str());
     out += buf;
+    const CrackSpec& cs = model_->scene().cracks;
+    if (cs.enabled) {
+      std::snprintf(buf, sizeof buf, "\n  cracks: on, loops of radius %.3g cells around failed vertices, joined within %.3g cells",
+                    cs.nucleation_radius_cells, cs.merge_distance_cells);
+      out += buf;
+    }
+    out += "\n  step:";
     const auto names = model_->stage_names();
     for (std::size_t k = 0; k < names.size(); ++k) out += (k ? ", " : " ") + names[k];
     return out + "\n";
