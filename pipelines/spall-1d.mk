@@ -8,7 +8,8 @@
 # pipelines/spall-1d/spall_1d.py draws and tabulates. Variables:
 #   SPALL1D_FLYER_MM (2), SPALL1D_TARGET_MM (6), SPALL1D_SPEED (m/s, 800), SPALL1D_LEVELS
 #   (cells per mm: 10 20 40 80), SPALL1D_NODAMAGE_LEVELS (those of the damage-free run; empty: none),
-#   SPALL1D_DIR (runs/spall-1d), SET (crater-pre overrides after the pipeline's own).
+#   SPALL1D_CRACK_LEVELS (those of the run with crack growth, [cracks] enabled, in cracks/;
+#   empty: none), SPALL1D_DIR (runs/spall-1d), SET (crater-pre overrides after the pipeline's own).
 # Writes $(SPALL1D_DIR)/{summary.json,free_surface*.csv,porosity*.csv,*.png} and
 # $(SPALL1D_DIR)/no-damage/summary.json.
 SPALL1D_SCENE := pipelines/spall-1d/spall-1d.toml
@@ -17,6 +18,7 @@ SPALL1D_TARGET_MM ?= 6
 SPALL1D_SPEED ?= 800
 SPALL1D_LEVELS ?= 10 20 40 80
 SPALL1D_NODAMAGE_LEVELS ?= $(SPALL1D_LEVELS)
+SPALL1D_CRACK_LEVELS ?= $(SPALL1D_LEVELS)
 SPALL1D_DIR ?= $(RUNS)/spall-1d
 SPALL1D_PRE = bash pipelines/spall-1d/pre.sh $(BIN)
 SPALL1D_ARGS = $(SPALL1D_FLYER_MM) $(SPALL1D_TARGET_MM) $(SPALL1D_SPEED)
@@ -35,6 +37,8 @@ $(SPALL1D_DIR)/c%/0000.h5: $(SPALL1D_SCENE) $(SPALL1D_DIR)/params.txt
 	@$(SPALL1D_PRE) $(@D) $(SPALL1D_ARGS) $* $(SET)
 $(SPALL1D_DIR)/no-damage/c%/0000.h5: $(SPALL1D_SCENE) $(SPALL1D_DIR)/params.txt
 	@$(SPALL1D_PRE) $(@D) $(SPALL1D_ARGS) $* --set materials.al_target.damage.enabled=false $(SET)
+$(SPALL1D_DIR)/cracks/c%/0000.h5: $(SPALL1D_SCENE) $(SPALL1D_DIR)/params.txt
+	@$(SPALL1D_PRE) $(@D) $(SPALL1D_ARGS) $* --set cracks.enabled=true $(SET)
 
 $(SPALL1D_DIR)/%/done: $(SPALL1D_DIR)/%/0000.h5
 	@last=$$(ls $(@D)/[0-9]*.h5 | sort | tail -n 1); \
@@ -44,8 +48,14 @@ $(SPALL1D_DIR)/no-damage/summary.json: $(foreach n,$(SPALL1D_NODAMAGE_LEVELS),$(
 	@$(BIN)/crater-post $(foreach n,$(SPALL1D_NODAMAGE_LEVELS),$(SPALL1D_DIR)/no-damage/c$(n)) -o $(@D) --case spall-1d-no-damage \
 	  --metrics spall-1d -q --no-plot --no-vtk
 
+# The run with crack growth: the scab's thickness, velocity and momentum per level.
+$(SPALL1D_DIR)/cracks/summary.json: $(foreach n,$(SPALL1D_CRACK_LEVELS),$(SPALL1D_DIR)/cracks/c$(n)/done)
+	@$(BIN)/crater-post $(foreach n,$(SPALL1D_CRACK_LEVELS),$(SPALL1D_DIR)/cracks/c$(n)) -o $(@D) --case spall-1d-cracks \
+	  --metrics spall-1d -q --no-plot
+
 $(SPALL1D_DIR)/summary.json: $(foreach n,$(SPALL1D_LEVELS),$(SPALL1D_DIR)/c$(n)/done) \
-  $(if $(SPALL1D_NODAMAGE_LEVELS),$(SPALL1D_DIR)/no-damage/summary.json)
+  $(if $(SPALL1D_NODAMAGE_LEVELS),$(SPALL1D_DIR)/no-damage/summary.json) \
+  $(if $(SPALL1D_CRACK_LEVELS),$(SPALL1D_DIR)/cracks/summary.json)
 	@$(BIN)/crater-post $(foreach n,$(SPALL1D_LEVELS),$(SPALL1D_DIR)/c$(n)) -o $(SPALL1D_DIR) --case spall-1d \
 	  --metrics spall-1d -q --no-plot
 	@$(PY) pipelines/spall-1d/spall_1d.py $(SPALL1D_DIR)
@@ -79,7 +89,7 @@ spall-1d-study: $(SPALL1D_STUDY_DIR)/study.md
 
 $(SPALL1D_STUDY_DIR)/%/summary.json: FORCE
 	@$(MAKE) --no-print-directory spall-1d SPALL1D_DIR=$(@D) SPALL1D_LEVELS=$(SPALL1D_STUDY_LEVEL) \
-	  SPALL1D_NODAMAGE_LEVELS= $(SPALL1D_STUDY_ARGS_$*) > /dev/null
+	  SPALL1D_NODAMAGE_LEVELS= SPALL1D_CRACK_LEVELS= $(SPALL1D_STUDY_ARGS_$*) > /dev/null
 
 $(SPALL1D_STUDY_DIR)/study.md: $(foreach v,$(SPALL1D_STUDY_VARIANTS),$(call spall1d_variant,$(v)))
 	@$(PY) pipelines/spall-1d/study.py $(SPALL1D_STUDY_DIR) $(SPALL1D_STUDY_VARIANTS)

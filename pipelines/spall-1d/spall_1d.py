@@ -92,6 +92,31 @@ def main():
                   fmt(None if m.get("first_failure_time_s") is None else m["first_failure_time_s"] * 1e6, "%.3f"),
                   fmt(m.get("peak_porosity"), "%.3g"), m["free_surface_peak_m_s"], m["pullback_m_s"],
                   m["spall_strength_gpa"], m["peak_tension_sigma_zz_gpa"], extra))
+    # The run with crack growth: the scab against the damage-only run's spall plane and the
+    # layer behind it (its mean velocity at the end: what a scab cut off there carries).
+    cracks_path = os.path.join(out, "cracks", "summary.json")
+    if os.path.exists(cracks_path):
+        cracks = json.load(open(cracks_path))
+        damage = {tag(lv): lv for lv in levels}
+        rows = ["tag,h_mm,scab_detached,scab_thickness_mm,scab_extent_mm,scab_velocity_m_s,scab_momentum_kg_m_s,"
+                "target_fragments,spall_plane_depth_mm,layer_velocity_behind_spall_plane_m_s,mass_pct,wall_s"]
+        for lv in cracks["levels"]:
+            m = lv["metrics"]
+            d = damage.get(tag(lv), {}).get("metrics", {})
+            cons = m.get("conservation", {}) if isinstance(m.get("conservation"), dict) else {}
+            rows.append(",".join(str(x) for x in (
+                tag(lv), lv["h"] * 1e3, m.get("scab_detached"), m.get("scab_thickness_mm"), m.get("scab_extent_mm"),
+                m.get("scab_velocity_m_s"), m.get("scab_momentum_kg_m_s"), m.get("target_fragments"),
+                d.get("spall_plane_depth_mm"), d.get("layer_velocity_behind_spall_plane_m_s"),
+                cons.get("mass_pct"), lv.get("wall_s"))))
+            print("spall-1d cracks %s: scab %s, %s mm thick (damage-only spall plane %s mm), %s m/s (damage-only layer "
+                  "behind the plane %s m/s), %s target pieces" % (
+                      tag(lv), "detached" if m.get("scab_detached") else "not detached",
+                      fmt(m.get("scab_thickness_mm"), "%.3f"), fmt(d.get("spall_plane_depth_mm"), "%.3f"),
+                      fmt(m.get("scab_velocity_m_s"), "%.1f"), fmt(d.get("layer_velocity_behind_spall_plane_m_s"), "%.1f"),
+                      fmt(m.get("target_fragments"), "%.0f")))
+        with open(os.path.join(out, "scab.csv"), "w") as f:
+            f.write("\n".join(rows) + "\n")
 
 
 if __name__ == "__main__":

@@ -1,5 +1,7 @@
 #include "postprocess/metrics/spall_1d.hpp"
 
+#include "postprocess/metrics/fragments.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -7,6 +9,7 @@
 
 #include "core/errors.hpp"
 #include "postprocess/metrics/axial_column.hpp"
+#include "postprocess/metrics/fragments.hpp"
 #include "postprocess/metrics/numpy_like.hpp"
 #include "postprocess/metrics/wilkins_reference.hpp"
 #include "solve/materials/eos/mie_gruneisen.hpp"
@@ -72,6 +75,7 @@ const std::vector<double>* field_or_null(const RunState& s, const std::string& p
 struct Column {
   double t = 0, rear = 0, top = 0;
   std::vector<double> z, depth, xi, sigma, mean;  // depth: Lagrangian, from the rear face
+  std::vector<double> rho, v;
 };
 
 Column target_column(const RunState& s, const std::string& mat, const SpallMaterial& sm) {
@@ -104,6 +108,8 @@ Column target_column(const RunState& s, const std::string& mat, const SpallMater
     c.xi.push_back(x);
     c.sigma.push_back(-pr + szz);
     c.mean.push_back(-pr);
+    c.rho.push_back(r);
+    c.v.push_back(v);
   }
   if (c.z.empty()) throw InputError(s.scene.path + ": the target has no node along the axis");
   return c;
@@ -195,8 +201,10 @@ MetricList spall_1d_metrics(const RunFolder& run, const std::string& out_dir) {
   Scene scene;
   SpallMaterial sm;
   std::string tmat;
+  std::vector<Fragment> fragments;  // of the last checkpoint
   for (const auto& path : run.checkpoints) {
     RunState s = load_run_state(path, attach_mode);
+    if (&path == &run.checkpoints.back()) fragments = fragments_of(s);
     if (cols.empty()) {
       scene = s.scene;
       tmat = spall_body(scene, "target").material;
@@ -214,6 +222,7 @@ MetricList spall_1d_metrics(const RunFolder& run, const std::string& out_dir) {
   }
   MetricList m;
   m.add_flag("void_growth", sm.voids);
+  double spall_depth = kNaN;
   // Porosity: peak, growth onset, first failure and the spall plane.
   if (sm.voids) {
     const double peak = *std::max_element(xmax.begin(), xmax.end());
@@ -260,6 +269,7 @@ MetricList spall_1d_metrics(const RunFolder& run, const std::string& out_dir) {
     }
     m.add("first_failure_time_s", kf < n ? times[kf] : kNaN);
     m.add("spall_plane_depth_mm", 1e3 * d_peak);
+    spall_depth = d_peak;
     m.add("spall_plane_failed_nodes_depth_mm", 1e3 * d);
     m.add("spall_plane_depth_current_mm", 1e3 * dcur);
     m.add("spall_plane_z_mm", 1e3 * zs);
@@ -307,6 +317,38 @@ MetricList spall_1d_metrics(const RunFolder& run, const std::string& out_dir) {
   m.add("spall_strength_gpa", 1e-9 * 0.5 * sm.ep.rho0 * sm.c0 * dU);
   m.add_flag("spall_signal", signal);
   m.add("end_time_s", times.back());
+  // The layer behind the spall plane at the end: its mean velocity away from the target
+  // (mass-weighted along the axis), what a scab cut off at the plane carries.
+  if (sm.voids) {
+    const double d = spall_depth;
+    double mv = 0.0, mm = 0.0;
+    const auto& c = cols.back();
+    for (std::size_t j = 0; j < c.z.size(); ++j)
+      if (c.depth[j] <= d) mv += c.rho[j] * c.v[j], mm += c.rho[j];
+    m.add("layer_velocity_behind_spall_plane_m_s", mm > 0 ? -mv / mm : kNaN);
+  }
+  // With cracks ([cracks] enabled): the scab is the piece of the target that holds its rear
+  // face (the lowest); its thickness as the target's thickness at its mass
+  // (mass / (rho0 pi R^2): Lagrangian, comparable with the spall plane's depth) and as it
+  // stands, its centre-of-mass velocity away from the target and its momentum.
+  if (scene.cracks.enabled) {
+    std::vector<const Fragment*> pieces;
+    for (const auto& f : fragments)
+      if (f.body == "target") pieces.push_back(&f);
+    m.add("target_fragments", double(pieces.size()));
+    const Fragment* scab = nullptr;
+    if (pieces.size() > 1)
+      for (const Fragment* f : pieces)
+        if (!scab || f->lower < scab->lower) scab = f;
+    const double R = scene.grid.upper[0] - scene.grid.lower[0];
+    const double area = scene.grid.axisymmetric() ? M_PI * R * R : R;
+    m.add_flag("scab_detached", scab != nullptr);
+    m.add("scab_thickness_mm", scab ? 1e3 * scab->mass_kg / (sm.ep.rho0 * area) : kNaN);
+    m.add("scab_extent_mm", scab ? 1e3 * (scab->upper - scab->lower) : kNaN);
+    m.add("scab_velocity_m_s", scab ? -scab->velocity[1] : kNaN);
+    m.add("scab_momentum_kg_m_s", scab ? -scab->momentum[1] : kNaN);
+    m.add("scab_mass_kg", scab ? scab->mass_kg : kNaN);
+  }
 
   // Files: the free-surface history; xi and the stresses along the target at the first
   // failure (or the peak porosity's checkpoint) and at the end.

@@ -37,3 +37,8 @@ add_test(NAME multimaterial.impact_map_smoke
          COMMAND bash -c "rm -rf '${MM_OUT}/impact_map' && ${SYSTEM_PYTHON} ${PROJECT_SOURCE_DIR}/pipelines/impact-map/map.py --bin ${CRATER_BIN} --out ${MM_OUT}/impact_map --speeds 0.1 6 --cfls 0.5 --pairs al --cell-size 0.8 --end-time 1 --jobs 2 && ${SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_impact_map.py ${MM_OUT}/impact_map")
 set_tests_properties(multimaterial.impact_map_smoke PROPERTIES ENVIRONMENT "OMP_WAIT_POLICY=passive;OMP_NUM_THREADS=1"
                      TIMEOUT 120)
+# Restart bit for bit with cracks present (the coarse spall-1d level with crack growth).
+add_test(NAME multimaterial.restart_cracks
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/restart_cracks.sh ${CRATER_BIN} ${PROJECT_SOURCE_DIR}/pipelines/spall-1d
+                 ${MM_OUT}/restart_cracks ${SYSTEM_PYTHON} ${PROJECT_SOURCE_DIR}/tests/pipeline)
+set_tests_properties(multimaterial.restart_cracks PROPERTIES ENVIRONMENT "OMP_WAIT_POLICY=passive;OMP_NUM_THREADS=2")
