@@ -168,7 +168,9 @@ bool Cracks::shielded_by(const Front& f, double x, double y, double radius) cons
     const double s = px[k] * tx + py[k] * ty;
     lo = std::min(lo, s), hi = std::max(hi, s);
   }
-  return lo < -h && hi > h;
+  // Beside the crack's end within half a cell counts as beside it (the corner of a band);
+  // half a cell or more ahead of it, as ahead (a kink of 45 degrees grows).
+  return lo < 0.5 * h && hi > -0.5 * h;
 }
 
 namespace {
@@ -236,7 +238,7 @@ void Cracks::grow(std::vector<Front>& fronts, std::vector<Material>& mats, Level
     for (const auto& f : fronts)
       if (f.crack && f.body == body) loops.push_back(f);
       else if (f.body == body) surfaces.push_back(&f);
-    const std::size_t old = loops.size();
+    const std::size_t placed = nucleated.size();
     for (const auto& c : failed) {
       if (c.body == int(b) && !shielded(loops, surfaces, grid_.xn(c.i), grid_.yn(c.j))) {
         nucleated.push_back(c);
@@ -244,11 +246,13 @@ void Cracks::grow(std::vector<Front>& fronts, std::vector<Material>& mats, Level
                                    spacing_, {{"nucleation_time", t}}));
         totals_.next_id += 1;
         totals_.nucleated += 1;
+        // Joined at once, so that the next candidate sees the crack as it now stands (a
+        // lone loop shields nothing; the row it starts does).
+        totals_.joined += merge_all(loops, merge_distance_);
       }
     }
-    if (loops.size() == old) continue;
+    if (nucleated.size() == placed) continue;
     changed = true;
-    totals_.joined += merge_all(loops, merge_distance_);
     fronts.erase(std::remove_if(fronts.begin(), fronts.end(),
                                 [&](const Front& f) { return f.crack && f.body == body; }),
                  fronts.end());

@@ -1,0 +1,203 @@
+// Crack growth (solve/multimaterial/cracks.hpp) on hand-made states and marker sets: a crack
+// that crosses a body cuts its region in two; a band of failed vertices grows one crack
+// along its middle row, the rows beside it shielded; a crack grows ahead of its end but not
+// beside its faces; what the loops take out is handed to the neighbours exactly.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <queue>
+
+#include "core/levelset.hpp"
+#include "core/scene.hpp"
+#include "solve/multimaterial/budgets.hpp"
+#include "solve/multimaterial/cracks.hpp"
+#include "solve/multimaterial/level_sets.hpp"
+#include "solve/multimaterial/material.hpp"
+#include "solve/scheme_setup.hpp"
+
+namespace crater::multimaterial {
+namespace {
+
+// A 2 x 2 mm planar grid of 0.1 mm cells, an Al 1100 plate with void growth from 0.2 to
+// 1.8 mm both ways, at rest.
+const char* kScene = R"(
+[scene]
+name = "cracks"
+geometry = "planar"
+end_time = "1 us"
+[grid]
+lower = [0.0, 0.0]
+upper = ["2 mm", "2 mm"]
+cells = [20, 20]
+[solver]
+mode = "multimaterial"
+[cracks]
+enabled = true
+[materials.al]
+use = "al1100"
+[materials.al.damage]
+enabled = true
+[[body]]
+name = "plate"
+shape = "box"
+material = "al"
+lower = ["0.2 mm", "0.2 mm"]
+upper = ["1.8 mm", "1.8 mm"]
+)";
+
+constexpr double kH = 1e-4;
+
+Front box_front(double x0, double y0, double x1, double y1, const std::string& name, bool crack) {
+  Front f;
+  f.name = name, f.body = "plate", f.crack = crack;
+  const double d = 0.25 * kH;
+  auto edge = [&](double ax, double ay, double bx, double by) {
+    const int n = std::max(1, int(std::ceil(std::hypot(bx - ax, by - ay) / d)));
+    for (int k = 0; k < n; ++k) f.x.push_back(ax + (bx - ax) * k / n), f.y.push_back(ay + (by - ay) * k / n);
+  };
+  edge(x0, y0, x1, y0), edge(x1, y0, x1, y1), edge(x1, y1, x0, y1), edge(x0, y1, x0, y0);
+  return f;
+}
+
+struct Plate {
+  Scene scene = parse_scene_text(kScene, "cracks.toml");
+  Grid grid = scene.grid;
+  SideRules sides = SideRules::of(scheme_boundaries(scene));
+  std::vector<Material> mats = build_materials(scene, grid);
+  LevelSets ls{scene, grid, sides};
+  std::vector<Front> fronts{box_front(2 * kH, 2 * kH, 18 * kH, 18 * kH, "plate", false)};
+  int xi = -1;
+  Plate() {
+    Material& m = mats[0];
+    for (std::size_t c = 0; c < m.primitive_names.size(); ++c)
+      if (m.primitive_names[c] == "xi") xi = int(c);
+    for (int j = 0; j <= grid.cells[1]; ++j)
+      for (int i = 0; i <= grid.cells[0]; ++i) set(i, j, false);
+    ls.project(fronts, mats);
+  }
+  // The reference state at rest, failed (xi at its critical value 0.3) or not.
+  void set(int i, int j, bool failed) {
+    Material& m = mats[0];
+    std::vector<double> w = m.dormant, U(w.size());
+    if (failed) w[std::size_t(xi)] = 0.3;
+    m.physics->to_conserved(w.data(), U.data());
+    auto& V = m.solver->vertices();
+    for (int c = 0; c < m.physics->components(); ++c) V.U[c][grid.node(i, j)] = U[std::size_t(c)];
+  }
+  std::vector<const Front*> cracks() const {
+    std::vector<const Front*> out;
+    for (const auto& f : fronts)
+      if (f.crack) out.push_back(&f);
+    return out;
+  }
+};
+
+// Connected pieces of the vertices with phi < 0 (4-neighbours).
+int pieces(const Grid& g, const std::vector<double>& phi) {
+  std::vector<char> seen(g.node_count(), 0);
+  int n = 0;
+  for (int j = 0; j <= g.cells[1]; ++j)
+    for (int i = 0; i <= g.cells[0]; ++i) {
+      if (!(phi[g.node(i, j)] < 0.0) || seen[g.node(i, j)]) continue;
+      ++n;
+      std::queue<std::pair<int, int>> q;
+      q.push({i, j});
+      seen[g.node(i, j)] = 1;
+      while (!q.empty()) {
+        auto [a, b] = q.front();
+        q.pop();
+        for (auto [da, db] : {std::pair{1, 0}, {-1, 0}, {0, 1}, {0, -1}}) {
+          const int c = a + da, d = b + db;
+          if (c < 0 || d < 0 || c > g.cells[0] || d > g.cells[1]) continue;
+          const std::size_t p = g.node(c, d);
+          if (phi[p] < 0.0 && !seen[p]) seen[p] = 1, q.push({c, d});
+        }
+      }
+    }
+  return n;
+}
+
+TEST(Cracks, ACrackAcrossTheBodyCutsItInTwo) {
+  Plate s;
+  EXPECT_EQ(pieces(s.grid, s.ls.body(0)), 1);
+  // A crack 0.04 mm open along y = 1 mm that runs out of the plate at both sides.
+  s.fronts.push_back(box_front(1 * kH, 9.8 * kH, 19 * kH, 10.2 * kH, "plate.crack000000", true));
+  s.ls.project(s.fronts, s.mats);
+  EXPECT_EQ(pieces(s.grid, s.ls.body(0)), 2);
+  // One that stops inside it leaves one piece, with the vertices on its line outside.
+  s.fronts.back() = box_front(5 * kH, 9.8 * kH, 15 * kH, 10.2 * kH, "plate.crack000000", true);
+  s.ls.project(s.fronts, s.mats);
+  EXPECT_EQ(pieces(s.grid, s.ls.body(0)), 1);
+  EXPECT_GT(s.ls.body(0)[s.grid.node(10, 10)], 0.0);
+  EXPECT_LT(s.ls.body(0)[s.grid.node(10, 11)], 0.0);
+}
+
+TEST(Cracks, ABandOfFailedVerticesGrowsOneCrackAlongItsMiddle) {
+  Plate s;
+  for (int j = 9; j <= 11; ++j)
+    for (int i = 4; i <= 16; ++i) s.set(i, j, true);
+  Cracks cracks(s.scene, s.grid, s.sides);
+  cracks.grow(s.fronts, s.mats, s.ls, 1e-7);
+  const auto c = s.cracks();
+  ASSERT_EQ(c.size(), 1u) << "the loops of the middle row are one crack";
+  const auto [ylo, yhi] = std::minmax_element(c[0]->y.begin(), c[0]->y.end());
+  EXPECT_GT(*ylo, 9.5 * kH) << "no loop on the row below";
+  EXPECT_LT(*yhi, 10.5 * kH) << "no loop on the row above";
+  const auto [xlo, xhi] = std::minmax_element(c[0]->x.begin(), c[0]->x.end());
+  EXPECT_LT(*xlo, 4.0 * kH);
+  EXPECT_GT(*xhi, 16.0 * kH);
+  EXPECT_EQ(cracks.totals().nucleated, 13.0);
+  EXPECT_EQ(cracks.totals().joined, 12.0);
+  // The failed vertices of the middle row are outside the body now, the others inside.
+  EXPECT_GT(s.ls.body(0)[s.grid.node(10, 10)], 0.0);
+  EXPECT_LT(s.ls.body(0)[s.grid.node(10, 9)], 0.0);
+  // Nothing fails any more there: a second call places no loop.
+  cracks.grow(s.fronts, s.mats, s.ls, 2e-7);
+  EXPECT_EQ(cracks.totals().nucleated, 13.0);
+}
+
+TEST(Cracks, ACrackGrowsAheadOfItsEndNotBesideItsFaces) {
+  Plate s;
+  for (int i = 4; i <= 10; ++i) s.set(i, 10, true);
+  Cracks cracks(s.scene, s.grid, s.sides);
+  cracks.grow(s.fronts, s.mats, s.ls, 1e-7);
+  ASSERT_EQ(s.cracks().size(), 1u);
+  // Then a vertex ahead of its end and one two cells beside its faces fail.
+  s.set(11, 10, true);
+  s.set(6, 12, true);
+  cracks.grow(s.fronts, s.mats, s.ls, 2e-7);
+  const auto c = s.cracks();
+  ASSERT_EQ(c.size(), 1u);
+  EXPECT_EQ(cracks.totals().nucleated, 8.0) << "one loop ahead of the end, none beside the faces";
+  EXPECT_GT(*std::max_element(c[0]->x.begin(), c[0]->x.end()), 11.0 * kH);
+  EXPECT_LT(s.ls.body(0)[s.grid.node(6, 12)], 0.0);
+}
+
+TEST(Cracks, WhatTheLoopsTakeOutIsHandedOverExactly) {
+  Plate s;
+  for (int i = 4; i <= 16; ++i) s.set(i, 10, true);
+  const double eps = kHeavisideWidthCells * kH;
+  Cracks cracks(s.scene, s.grid, s.sides);
+  std::vector<double> U0 = s.mats[0].solver->vertices().U[0];
+  cracks.grow(s.fronts, s.mats, s.ls, 1e-7);
+  // The content added to the vertices (the budget's measure with the new level set) is
+  // the crack's area filled with the failed state's density.
+  const MaterialBudget after = budget_of(s.grid, s.mats[0], s.mats[0].phi, eps);
+  std::vector<double> U1 = s.mats[0].solver->vertices().U[0];
+  s.mats[0].solver->vertices().U[0] = U0;
+  const MaterialBudget before = budget_of(s.grid, s.mats[0], s.mats[0].phi, eps);
+  const double added = after.mass - before.mass, handed = cracks.totals().mass_handed;
+  EXPECT_NEAR(added, handed, 1e-12 * before.mass);
+  double area = 0.0;
+  for (const Front* f : s.cracks()) area += polygon_area(*f);
+  EXPECT_GT(area, 0.0);
+  EXPECT_NEAR(handed, U0[s.grid.node(10, 10)] * area, 1e-9 * handed);
+  EXPECT_EQ(cracks.totals().mass_unplaced, 0.0);
+  // The loops start thin: a loop of 0.15 h (0.07 h^2) and its bridge to the next (0.7 h
+  // long, a marker spacing wide) take at most 0.2 h^2 each.
+  EXPECT_LT(handed, 13 * 0.2 * kH * kH * U0[s.grid.node(10, 10)]);
+}
+
+}  // namespace
+}  // namespace crater::multimaterial
