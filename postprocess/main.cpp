@@ -156,6 +156,12 @@ int post(const Options& o0) {
     lv["h"] = g.h(0);
     lv["steps"] = runs[k].steps;
     lv["wall_s"] = runs[k].wall_s;
+    // The paper's cost measure (its 6951 s of interface tracking for the spall case) and the
+    // crack growth's, as shares of the solver's wall time.
+    lv["interface_tracking_s"] = runs[k].interface_tracking_s;
+    lv["interface_tracking_share_pct"] = runs[k].wall_s > 0 ? 100.0 * runs[k].interface_tracking_s / runs[k].wall_s : 0.0;
+    lv["crack_s"] = runs[k].crack_s;
+    lv["crack_share_pct"] = runs[k].wall_s > 0 ? 100.0 * runs[k].crack_s / runs[k].wall_s : 0.0;
     lv["cell_updates_per_s"] = runs[k].wall_s > 0 ? double(runs[k].steps) * finals[k].first / runs[k].wall_s : 0.0;
     lv["time"] = s.header.time;
     lv["checkpoint"] = runs[k].checkpoints.back();

@@ -33,6 +33,8 @@ RunFolder scan_run_folder(const std::string& dir) {
   for (std::string line; std::getline(log, line);) {
     r.steps += (long long)json_number(line, "steps");
     r.wall_s += json_number(line, "wall_s");
+    r.interface_tracking_s += json_number(line, "interface_tracking_s");
+    r.crack_s += json_number(line, "crack_s");
   }
   return r;
 }

@@ -10,6 +10,7 @@ struct RunFolder {
   std::vector<std::string> checkpoints;  // NNNN.h5, ascending
   long long steps = 0;                   // from solve_log.jsonl
   double wall_s = 0;
+  double interface_tracking_s = 0, crack_s = 0;  // the solver's stage groups (Stepper::cost_groups)
 };
 
 // Lists a folder's checkpoints; throws InputError if it has none.

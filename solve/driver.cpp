@@ -31,7 +31,8 @@ double seconds_since(Clock::time_point t0) {
 // throughput), for crater-post's cost figures. Wall times are kept out of the
 // checkpoints, which a restart reproduces bit for bit.
 void append_run_log(const std::string& dir, const std::string& from, long long cycle0,
-                    const RunState& s, long long steps, double wall, const std::string& reason) {
+                    const RunState& s, long long steps, double wall, const std::string& reason,
+                    const std::vector<std::pair<std::string, double>>& groups) {
   const Grid& g = s.grid();
   Json j = Json::object();
   j["from"] = from;
@@ -43,6 +44,7 @@ void append_run_log(const std::string& dir, const std::string& from, long long c
   j["cell_updates_per_s"] = wall > 0 ? double(steps) * g.cells[0] * g.cells[1] / wall : 0.0;
   j["threads"] = omp_get_max_threads();
   j["stop"] = reason;
+  for (const auto& [name, sec] : groups) j[name] = sec;
   std::FILE* f = std::fopen((dir + "/solve_log.jsonl").c_str(), "a");
   if (!f) return;  // the log is a convenience; the checkpoints are the product
   std::fputs(j.dump(0).c_str(), f);
@@ -168,7 +170,7 @@ int run_solver(const SolveOptions& o) {
   // 4. The final checkpoint (unless the schedule just wrote it).
   if (!wrote_last && steps_done > 0) write_output(reason.c_str());
   double wall = seconds_since(t0);
-  append_run_log(out_dir, o.checkpoint, cycle_start, s, steps_done, wall, reason);
+  append_run_log(out_dir, o.checkpoint, cycle_start, s, steps_done, wall, reason, stepper->cost_groups());
   if (!o.quiet)
     std::printf("stop: %s at cycle %lld, t = %.6e s; %lld steps in %.3f s, %.3e cells/s; %s\n",
                 reason.c_str(), s.header.cycle, s.header.time, steps_done, wall,

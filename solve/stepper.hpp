@@ -5,6 +5,8 @@
 #include <limits>
 #include <memory>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "core/run_state.hpp"
 
@@ -27,6 +29,9 @@ class Stepper {
   virtual std::string describe() const { return ""; }
   // Where a step spends its time, one line per stage ("" where the mode has no stages).
   virtual std::string stage_report() const { return ""; }
+  // Seconds spent since the stepper was made in groups of stages that a run's log keeps
+  // (solve_log.jsonl: each a key of its own), e.g. interface tracking and crack handling.
+  virtual std::vector<std::pair<std::string, double>> cost_groups() const { return {}; }
 };
 
 }  // namespace crater

@@ -79,6 +79,19 @@ class MultiStepper : public Stepper {
     for (std::size_t k = 0; k < names.size(); ++k) out += (k ? ", " : " ") + names[k];
     return out + "\n";
   }
+  // Interface tracking (the paper's measure: the fronts' velocity, motion and level sets)
+  // and crack handling (the stage "cracks"; crack markers move with the front motion).
+  std::vector<std::pair<std::string, double>> cost_groups() const override {
+    const auto names = model_->stage_names();
+    const auto& sec = model_->stage_seconds();
+    double tracking = 0.0, cracks = 0.0;
+    for (std::size_t k = 0; k < names.size(); ++k) {
+      if (names[k] == "front velocity" || names[k] == "front motion" || names[k].rfind("level sets", 0) == 0)
+        tracking += sec[k];
+      if (names[k] == "cracks") cracks += sec[k];
+    }
+    return {{"interface_tracking_s", tracking}, {"crack_s", cracks}};
+  }
   // The share of the step in each stage and in the step size before it (the serial
   // stages show up here), with the seconds of each.
   std::string stage_report() const override {
