@@ -332,6 +332,7 @@ void parse_multimaterial_sections(SceneTable& top, Scene& s) {
            "between them)");
   s.cracks.shield_cells = c.quantity_or("shield_cells", dim::none, 5.0);
   if (s.cracks.shield_cells < 0 || s.cracks.shield_cells > 10) c.fail("shield_cells", "must lie in [0, 10] cells");
+  s.cracks.hand_over = c.boolean_or("hand_over", true);
   c.finish();
   SceneTable d = top.table("diagnostics");
   s.diagnostics.step_budgets = d.boolean_or("step_budgets", false);

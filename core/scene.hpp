@@ -139,6 +139,10 @@ struct CrackSpec {
   // crack's end it is not: the crack grows there. Without it, spall-1d at 10 cells/mm
   // grew four parallel cracks through its 0.8 mm band of failed vertices.
   double shield_cells = 5.0;
+  // What a new loop takes out of the material is handed to the vertices around it (true),
+  // or left to the ghost fill and the front motion, which give it back as the crack
+  // closes (false).
+  bool hand_over = true;
 };
 
 // [diagnostics]: what a run writes beyond its checkpoints, for the developers' probes.

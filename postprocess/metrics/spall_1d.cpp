@@ -321,11 +321,19 @@ MetricList spall_1d_metrics(const RunFolder& run, const std::string& out_dir) {
   // (mass-weighted along the axis), what a scab cut off at the plane carries.
   if (sm.voids) {
     const double d = spall_depth;
-    double mv = 0.0, mm = 0.0;
-    const auto& c = cols.back();
-    for (std::size_t j = 0; j < c.z.size(); ++j)
-      if (c.depth[j] <= d) mv += c.rho[j] * c.v[j], mm += c.rho[j];
-    m.add("layer_velocity_behind_spall_plane_m_s", mm > 0 ? -mv / mm : kNaN);
+    auto layer_velocity = [&](const Column& c) {
+      double mv = 0.0, mm = 0.0;
+      for (std::size_t j = 0; j < c.z.size(); ++j)
+        if (c.depth[j] <= d) mv += c.rho[j] * c.v[j], mm += c.rho[j];
+      return mm > 0 ? -mv / mm : kNaN;
+    };
+    m.add("layer_velocity_behind_spall_plane_m_s", layer_velocity(cols.back()));
+    // At the first failure: what the layer carries when it starts to come off (a scab cut
+    // off there keeps it; the porous zone of a damage-only run pulls it back after).
+    std::size_t kf = n;
+    for (std::size_t k = 0; k < n; ++k)
+      if (xmax[k] >= sm.xic) { kf = k; break; }
+    m.add("layer_velocity_at_first_failure_m_s", kf < n ? layer_velocity(cols[kf]) : kNaN);
   }
   // With cracks ([cracks] enabled): the scab is the piece of the target that holds its rear
   // face (the lowest); its thickness as the target's thickness at its mass

@@ -29,7 +29,7 @@ std::string crack_name(const std::string& body, long id) {
 Cracks::Cracks(const Scene& scene, const Grid& grid, const SideRules& sides)
     : grid_(grid), sides_(sides), radius_(scene.cracks.nucleation_radius_cells * grid.hmin()),
       merge_distance_(scene.cracks.merge_distance_cells * grid.hmin()),
-      shield_(scene.cracks.shield_cells * grid.hmin()),
+      shield_(scene.cracks.shield_cells * grid.hmin()), hand_over_(scene.cracks.hand_over),
       spacing_(scene.fronts.spacing * grid.hmin()) {
   for (const auto& b : scene.bodies) body_names_.push_back(b.name);
 }
@@ -261,7 +261,7 @@ void Cracks::grow(std::vector<Front>& fronts, std::vector<Material>& mats, Level
   if (!changed) return;
   std::stable_sort(fronts.begin(), fronts.end(), [](const Front& a, const Front& b) { return a.name < b.name; });
   level_sets.project(fronts, mats);
-  for (std::size_t b = 0; b < body_names_.size(); ++b) {
+  for (std::size_t b = 0; b < body_names_.size() && hand_over_; ++b) {
     const double grown = cracks_area(fronts, body_names_[b], grid_) - area_before[b];
     for (auto& m : mats)
       if (std::find(m.bodies.begin(), m.bodies.end(), int(b)) != m.bodies.end()) hand_over(m, int(b), nucleated, grown);

@@ -68,6 +68,7 @@ class Cracks {
   SideRules sides_;
   std::vector<std::string> body_names_;
   double radius_, merge_distance_, spacing_, shield_;
+  bool hand_over_;
   CrackTotals totals_;
 };
 
