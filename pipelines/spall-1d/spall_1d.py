@@ -99,7 +99,8 @@ def main():
         cracks = json.load(open(cracks_path))
         damage = {tag(lv): lv for lv in levels}
         rows = ["tag,h_mm,scab_detached,scab_thickness_mm,scab_extent_mm,scab_velocity_m_s,scab_momentum_kg_m_s,"
-                "target_fragments,spall_plane_depth_mm,layer_velocity_behind_spall_plane_m_s,mass_pct,wall_s"]
+                "target_fragments,spall_plane_depth_mm,layer_velocity_at_first_failure_m_s,layer_velocity_behind_spall_plane_m_s,"
+                "mass_pct,target_mass_pct,energy_pct,wall_s,interface_tracking_share_pct,crack_share_pct"]
         for lv in cracks["levels"]:
             m = lv["metrics"]
             d = damage.get(tag(lv), {}).get("metrics", {})
@@ -107,14 +108,16 @@ def main():
             rows.append(",".join(str(x) for x in (
                 tag(lv), lv["h"] * 1e3, m.get("scab_detached"), m.get("scab_thickness_mm"), m.get("scab_extent_mm"),
                 m.get("scab_velocity_m_s"), m.get("scab_momentum_kg_m_s"), m.get("target_fragments"),
-                d.get("spall_plane_depth_mm"), d.get("layer_velocity_behind_spall_plane_m_s"),
-                cons.get("mass_pct"), lv.get("wall_s"))))
+                d.get("spall_plane_depth_mm"), d.get("layer_velocity_at_first_failure_m_s"),
+                d.get("layer_velocity_behind_spall_plane_m_s"), cons.get("mass_pct"),
+                cons.get("materials", {}).get("al_target", {}).get("mass_pct"), cons.get("energy_pct"), lv.get("wall_s"),
+                lv.get("interface_tracking_share_pct"), lv.get("crack_share_pct"))))
             print("spall-1d cracks %s: scab %s, %s mm thick (damage-only spall plane %s mm), %s m/s (damage-only layer "
-                  "behind the plane %s m/s), %s target pieces" % (
+                  "behind the plane: %s m/s at the first failure, %s m/s at the end), %s target pieces" % (
                       tag(lv), "detached" if m.get("scab_detached") else "not detached",
                       fmt(m.get("scab_thickness_mm"), "%.3f"), fmt(d.get("spall_plane_depth_mm"), "%.3f"),
-                      fmt(m.get("scab_velocity_m_s"), "%.1f"), fmt(d.get("layer_velocity_behind_spall_plane_m_s"), "%.1f"),
-                      fmt(m.get("target_fragments"), "%.0f")))
+                      fmt(m.get("scab_velocity_m_s"), "%.1f"), fmt(d.get("layer_velocity_at_first_failure_m_s"), "%.1f"),
+                      fmt(d.get("layer_velocity_behind_spall_plane_m_s"), "%.1f"), fmt(m.get("target_fragments"), "%.0f")))
         with open(os.path.join(out, "scab.csv"), "w") as f:
             f.write("\n".join(rows) + "\n")
 
