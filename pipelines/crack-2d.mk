@@ -1,7 +1,7 @@
 # make crack-2d: a crack that must curve. A short Al 1100 flyer strikes a wider Al 1100
 # plate, planar x-y, the plate's void growth and crack growth on
 # (pipelines/crack-2d/crack-2d.toml says why this case). Stage by stage at CRACK2D_LEVELS
-# cells per mm (10: about a minute on one core; 20 about eight); crater-post writes the
+# cells per mm (10: 35 s on one core; 20: six minutes, and its cracking runs away: pipelines/crack-2d/README.md); crater-post writes the
 # cracks (cracks.csv, crack_summary.csv, metrics.cracks, metrics.fragments) and
 # pipelines/crack-2d/crack_2d.py draws the crack paths over the bodies' outlines at
 # several times. Variables: CRACK2D_LEVELS (cells per mm: 10), CRACK2D_DIR
@@ -20,6 +20,12 @@ $(CRACK2D_DIR)/set.txt: FORCE
 	@mkdir -p $(@D); printf '%s\n' '$(subst ','\'',$(SET))' | cmp -s - $@ || \
 	  printf '%s\n' '$(subst ','\'',$(SET))' > $@
 
+# The levels: rewritten only when they change; the pictures' stage depends on it, so that
+# a level added later is run (the levels' files are intermediate, .SECONDARY, and a missing
+# one alone would not be remade).
+$(CRACK2D_DIR)/levels.txt: FORCE
+	@mkdir -p $(@D); echo '$(CRACK2D_LEVELS)' | cmp -s - $@ || echo '$(CRACK2D_LEVELS)' > $@
+
 # Stage 1: a level's initial checkpoint (c<cells per mm>).
 $(CRACK2D_DIR)/c%/0000.h5: $(CRACK2D_SCENE) $(CRACK2D_DIR)/set.txt
 	@bash pipelines/crack-2d/pre.sh $(BIN) $(@D) $* $(SET)
@@ -35,5 +41,5 @@ $(CRACK2D_DIR)/c%/post/summary.json: $(CRACK2D_DIR)/c%/done
 
 # Stage 4: the pictures and the summary.
 $(CRACK2D_DIR)/summary.json: $(foreach n,$(CRACK2D_LEVELS),$(CRACK2D_DIR)/c$(n)/post/summary.json) \
-  pipelines/crack-2d/crack_2d.py
+  pipelines/crack-2d/crack_2d.py $(CRACK2D_DIR)/levels.txt
 	@$(PY) pipelines/crack-2d/crack_2d.py --mirror-x0 $(CRACK2D_DIR) $(CRACK2D_LEVELS)

@@ -69,7 +69,7 @@ def nearest(t, d):
     return best if abs(best - t) <= 1e-3 * max(abs(t), 1e-12) + 1e-15 else None
 
 
-def bend(x, y, h, mirror_x0):
+def bend(x, y, h, mirror_x0, centreline=None):
     """How far the crack's path departs from a straight line: (chord, bend, band), m.
     A crack is a closed loop around its two faces, and a band of failed vertices may leave
     it a ladder of loops some cells thick, so the path is its centreline: the markers
@@ -77,7 +77,8 @@ def bend(x, y, h, mirror_x0):
     The chord joins the centreline's two ends; bend is the centreline's largest distance
     from it, band the largest spread of the markers across the direction within a bin (the
     crack's own thickness, opening included). mirror_x0: the side x = 0 is a mirror (the
-    markers beyond it and the images of those inside make the whole crack)."""
+    markers beyond it and the images of those inside make the whole crack). centreline: a
+    list that gets the centreline's points (x[], y[])."""
     if mirror_x0:
         keep = x >= 0
         x, y = np.concatenate([x[keep], -x[keep]]), np.concatenate([y[keep], y[keep]])
@@ -95,6 +96,8 @@ def bend(x, y, h, mirror_x0):
         cd.append(d[sel].mean())
         band = max(band, float(d[sel].max() - d[sel].min()))
     cs, cd = np.array(cs), np.array(cd)
+    if centreline is not None:
+        centreline.append((cx + cs * tx - cd * ty, cy + cs * ty + cd * tx))
     ex, ey = cs[-1] - cs[0], cd[-1] - cd[0]
     L = math.hypot(ex, ey)
     if L == 0:
@@ -133,7 +136,7 @@ def level_figures(post, n, mirror_x0):
     }, times, set(frag["per_body"])
 
 
-def draw_level(plt, post, out_png, n, times, bodies, panels=4):
+def draw_level(plt, post, out_png, n, times, bodies, h, mirror_x0, panels=4):
     outlines = read_outlines(post, bodies, times)
     ts = sorted(outlines)
     with_cracks = [t for t in ts if nearest(t, times) is not None and times[nearest(t, times)]]
@@ -151,11 +154,17 @@ def draw_level(plt, post, out_png, n, times, bodies, panels=4):
         for k, (name, (body, x, y)) in enumerate(sorted(cs.items())):
             xx, yy = np.append(x, x[:1]) * 1e3, np.append(y, y[:1]) * 1e3
             ax.plot(xx, yy, "-", lw=1.0, color=colours[k % len(colours)])
+            line = []
+            bend(x, y, h, mirror_x0, line)
+            for cx, cy in line:
+                keep = cx >= 0 if mirror_x0 else np.ones(len(cx), bool)  # the half in the grid
+                ax.plot(cx[keep] * 1e3, cy[keep] * 1e3, "k-", lw=0.7)
         ax.set_aspect("equal")
         ax.set_ylabel("y (mm)")
         ax.set_title("t = %.2f us: %d crack%s" % (t * 1e6, len(cs), "" if len(cs) == 1 else "s"), fontsize=9)
     axes[-1, 0].set_xlabel("x (mm)")
-    fig.suptitle("crack-2d, %d cells per mm: crack paths (colour) over the bodies' outlines (grey)" % n, fontsize=9)
+    fig.suptitle("crack-2d, %d cells per mm: crack loops (colour), their centrelines (black), the bodies' outlines (grey)"
+                 % n, fontsize=8)
     fig.tight_layout()
     fig.savefig(out_png, dpi=130)
     plt.close(fig)
@@ -176,7 +185,7 @@ def main():
         post = os.path.join(out, "c%d" % n, "post")
         fig, times, bodies = level_figures(post, n, mirror_x0)
         rows.append(fig)
-        draw_level(plt, post, os.path.join(out, "paths_c%d.png" % n), n, times, bodies)
+        draw_level(plt, post, os.path.join(out, "paths_c%d.png" % n), n, times, bodies, fig["h_mm"] * 1e-3, mirror_x0)
         finals.append((n, times[max(times)] if times else {}, read_outlines(post, bodies, times)))
     fig, ax = plt.subplots(figsize=(7, 3.5))
     colours = plt.rcParams["axes.prop_cycle"].by_key()["color"]
