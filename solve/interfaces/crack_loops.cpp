@@ -27,6 +27,16 @@ struct Box {
 
 P at(const Front& f, std::size_t k) { return {f.x[k % f.size()], f.y[k % f.size()]}; }
 
+// Signed area of a closed loop (shoelace), positive counter-clockwise.
+double loop_area(const Front& f) {
+  double a = 0.0;
+  for (std::size_t k = 0; k < f.size(); ++k) {
+    const P p = at(f, k), q = at(f, k + 1);
+    a += 0.5 * (p.x * q.y - q.x * p.y);
+  }
+  return a;
+}
+
 // Distance between two boxes (0 when they overlap).
 double box_gap(const Box& a, const Box& b) {
   const double dx = std::max({0.0, a.x0 - b.x1, b.x0 - a.x1});
@@ -286,6 +296,20 @@ LoopMerge merge_loops(const Front& a, const Front& b, double merge_distance, Fro
     outside_arcs(1, b_in, links_cut(b, a), arcs);
     seq = union_outline(a, b, arcs);
     how = LoopMerge::joined;
+    // The union is no smaller than the larger loop, less corner cuts far below the
+    // smaller loop's area. Where the walk closes early it outlines a piece of them
+    // instead (seen with a crack's long outline, folded by its faces' motion, and a new
+    // loop: crack-2d at 20 cells/mm, a crack of 7798 markers and 0.316 mm^2 and a loop of
+    // 1.6e-4 mm^2 gave a "union" of 23 markers and 8.3e-4 mm^2; the crack was gone and the
+    // failed vertices it had covered nucleated again). Then the larger loop stands for
+    // the union (what of the smaller lies outside it is lost).
+    const double area_a = loop_area(a), area_b = loop_area(b);
+    if (loop_area(assemble(a, b, seq)) < std::max(area_a, area_b) - std::min(std::fabs(area_a), std::fabs(area_b))) {
+      const int larger = area_b > area_a ? 1 : 0;
+      seq.clear();
+      for (std::size_t k = 0; k < (larger ? b : a).size(); ++k) seq.push_back({larger, k});
+      how = LoopMerge::swallowed;
+    }
   } else {
     const double gap = loop_gap(a, b);
     if (gap == 0 || !(gap < merge_distance)) return LoopMerge::none;  // crossing: see header

@@ -34,6 +34,8 @@ enum class LoopMerge { none, swallowed, joined, bridged };
 //              other loop are deleted and the remaining arcs are linked into the outline
 //              of the union (holes enclosed by both loops are dropped);
 //   swallowed: every marker of one loop lies inside the other: out is the outer loop;
+//              also where the joined outline would enclose less than the larger loop
+//              less the smaller's area (a walk that closed early): out is the larger loop;
 //   bridged:   disjoint, loop_gap < merge_distance: both loops linked by two side-by-side
 //              links at their closest marker pair (a thin strip of void is added);
 //   none:      otherwise, out untouched. Also when the loops cross with no marker of
