@@ -11,16 +11,16 @@ import json
 import sys
 
 # The longest crack's centreline (pipelines/crack-2d/crack_2d.py bend()) departs from its
-# chord by 1.20 cells here (4.71 mm chord; 1.19 cells at 2.5 us, 2.24 cells in make
+# chord by 1.20 cells here (4.71 mm chord; 1.19 cells at 2.5 us, 2.3 cells in make
 # crack-2d): a spall crack under the flyer's middle that dips by a cell where the edge
 # release comes in (x = 1.1-1.6 mm) and rises to its end at 2.4 mm. Half the smallest
 # measured bend must remain.
 MIN_BEND_CELLS = 0.6
-# Mass error (metrics.conservation.mass_pct) at the end: -0.102 % here, -0.151 % in make
-# crack-2d, -0.251 % at 2.5 us; the largest over the run 0.513 %, 0.610 %, 0.513 %. Without
-# cracks the same run ends at -0.019 % (largest 0.048 %); at 20 cells per mm the cracks'
-# hand-over runs away (+12.2 %, pipelines/crack-2d/README.md). Bounds: twice the largest
-# measured.
+# Mass error (metrics.conservation.mass_pct) at the end: -0.102 % here, -0.144 % in make
+# crack-2d, -0.251 % at 2.5 us (before the merge guard of crack_loops.cpp); the largest over
+# the run 0.513 %, 0.600 %, 0.513 %. Without cracks the same run ends at -0.019 % (largest
+# 0.048 %); at 20 cells per mm +1.9 % (+12.2 % before the merge guard,
+# pipelines/crack-2d/README.md). Bounds: twice the largest measured.
 MAX_MASS_PCT = 0.5
 MAX_MASS_PCT_MAX_ABS = 1.2
 
