@@ -77,9 +77,10 @@ def bend(x, y, h, mirror_x0, centreline=None):
     The chord joins the centreline's two ends; bend is the centreline's largest distance
     from it, band the largest spread of the markers across the direction within a bin (the
     crack's own thickness, opening included). mirror_x0: the side x = 0 is a mirror (the
-    markers beyond it and the images of those inside make the whole crack). centreline: a
+    markers of a crack that comes within a cell of it and their images there make the
+    whole crack). centreline: a
     list that gets the centreline's points (x[], y[])."""
-    if mirror_x0:
+    if mirror_x0 and len(x) and x.min() < h:  # a crack that reaches the mirror goes on beyond it
         keep = x >= 0
         x, y = np.concatenate([x[keep], -x[keep]]), np.concatenate([y[keep], y[keep]])
     if len(x) < 3:

@@ -3,26 +3,25 @@
 the longest one's centreline not straight, the mass error bounded.
 
 usage: check_crack_2d.py SUMMARY   (the summary.json of pipelines/crack-2d/crack_2d.py)
-Bounds from the measured runs (10 cells per mm, the commit that added them): this test's
-run (3 us, checkpoints every 0.5 us), make crack-2d's (every 0.25 us) and one to 2.5 us;
-the checkpoint instants change the steps, and with them the crack's details.
+Bounds from the measured runs (the commit that added them): this test's run (10 cells per
+mm, 3 us, checkpoints every 0.5 us) and make crack-2d's (every 0.25 us; 10 and 20 cells
+per mm); the checkpoint instants change the steps, and with them the crack's details.
 """
 import json
 import sys
 
-# The longest crack's centreline (pipelines/crack-2d/crack_2d.py bend()) departs from its
-# chord by 1.20 cells here (4.71 mm chord; 1.19 cells at 2.5 us, 2.3 cells in make
-# crack-2d): a spall crack under the flyer's middle that dips by a cell where the edge
-# release comes in (x = 1.1-1.6 mm) and rises to its end at 2.4 mm. Half the smallest
-# measured bend must remain.
-MIN_BEND_CELLS = 0.6
-# Mass error (metrics.conservation.mass_pct) at the end: -0.102 % here, -0.144 % in make
-# crack-2d, -0.251 % at 2.5 us (before the merge guard of crack_loops.cpp); the largest over
-# the run 0.513 %, 0.600 %, 0.513 %. Without cracks the same run ends at -0.019 % (largest
-# 0.048 %); at 20 cells per mm +1.9 % (+12.2 % before the merge guard,
-# pipelines/crack-2d/README.md). Bounds: twice the largest measured.
-MAX_MASS_PCT = 0.5
-MAX_MASS_PCT_MAX_ABS = 1.2
+# The longest crack's centreline (pipelines/crack-2d/crack_2d.py bend(), the crack and its
+# image in the mirror x = 0) departs from its chord by 1.87 cells here (0.19 mm over a
+# 4.91 mm chord): the spall crack lies at y = 1.57 mm at the mirror and rises to 1.81 mm
+# at its end (x = 2.48 mm), where the release from the flyer's edge comes in. Half the
+# measured bend must remain (a straight crack of the same band bins to well under it).
+MIN_BEND_CELLS = 0.9
+# Mass error (metrics.conservation.mass_pct) at the end: -0.294 % here, -0.234 % in make
+# crack-2d (checkpoints every 0.25 us), +0.029 % at 20 cells per mm; the largest over the
+# run 0.366 %, 0.308 %, 0.258 %. Without cracks the run ends at -0.019 % (largest
+# 0.048 %). Bounds: twice the largest measured.
+MAX_MASS_PCT = 0.6
+MAX_MASS_PCT_MAX_ABS = 0.75
 
 fails = []
 
