@@ -10,6 +10,8 @@
 
 #include "core/levelset.hpp"
 #include "core/scene.hpp"
+#include "solve/interfaces/crack_loops.hpp"
+#include "solve/interfaces/reseed.hpp"
 #include "solve/multimaterial/budgets.hpp"
 #include "solve/multimaterial/cracks.hpp"
 #include "solve/multimaterial/level_sets.hpp"
@@ -197,6 +199,39 @@ TEST(Cracks, WhatTheLoopsTakeOutIsHandedOverExactly) {
   // The loops start thin: a loop of 0.15 h (0.07 h^2) and its bridge to the next (0.7 h
   // long, a marker spacing wide) take at most 0.2 h^2 each.
   EXPECT_LT(handed, 13 * 0.2 * kH * kH * U0[s.grid.node(10, 10)]);
+}
+
+}  // namespace
+}  // namespace crater::multimaterial
+
+namespace crater::multimaterial {
+namespace {
+
+// Faces that close again stay two faces: a crack squeezed to an opening of 2e-9 m keeps its
+// markers through the tracker's reseeding (which merges only neighbours along a front, never
+// the markers of the two faces) and through merge_all (a loop never merges with itself), and
+// the vertices on its line stay outside the body: the two sides never become one region.
+TEST(Cracks, ClosedFacesStayTwoFaces) {
+  Plate s;
+  Front closed = box_front(5 * kH, 10 * kH - 1e-9, 15 * kH, 10 * kH + 1e-9, "plate.crack000000", true);
+  const std::size_t n = closed.size();
+  ReseedBounds b;
+  b.merge_below = 0.25 * 0.25 * kH, b.insert_above = 6 * 0.25 * kH;
+  reseed_front(closed, b);
+  EXPECT_GE(closed.size(), n - 4) << "only the markers across the two short ends may merge";
+  int upper = 0, lower = 0;
+  for (std::size_t k = 0; k < closed.size(); ++k) (closed.y[k] > 10 * kH ? upper : lower) += 1;
+  EXPECT_GT(upper, 30);
+  EXPECT_GT(lower, 30);
+  std::vector<Front> one{closed};
+  EXPECT_EQ(merge_all(one, 1.25 * kH), 0);
+  s.fronts.push_back(closed);
+  s.ls.project(s.fronts, s.mats);
+  for (int i = 6; i <= 14; ++i) {
+    EXPECT_GE(s.ls.body(0)[s.grid.node(i, 10)], 0.0) << "vertex " << i << " on the closed crack's line";
+    EXPECT_LT(s.ls.body(0)[s.grid.node(i, 9)], 0.0);
+    EXPECT_LT(s.ls.body(0)[s.grid.node(i, 11)], 0.0);
+  }
 }
 
 }  // namespace
