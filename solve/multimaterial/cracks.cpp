@@ -13,7 +13,7 @@ namespace crater::multimaterial {
 namespace {
 
 // Recipients of a loop's content: the vertices inside the new surface within this many
-// vertex steps of a vertex whose budget weight the loop changed.
+// vertex steps of the failed vertex the loop was placed around.
 constexpr int kHandOverReach = 2;
 
 bool can_fail(const Material& m) { return m.models.damage_model || m.models.void_model; }
@@ -29,8 +29,8 @@ std::string crack_name(const std::string& body, long id) {
 Cracks::Cracks(const Scene& scene, const Grid& grid, const SideRules& sides)
     : grid_(grid), sides_(sides), radius_(scene.cracks.nucleation_radius_cells * grid.hmin()),
       merge_distance_(scene.cracks.merge_distance_cells * grid.hmin()),
-      shield_(scene.cracks.shield_cells * grid.hmin()), hand_over_(scene.cracks.hand_over),
-      spacing_(scene.fronts.spacing * grid.hmin()) {
+      spacing_(scene.fronts.spacing * grid.hmin()), shield_(scene.cracks.shield_cells * grid.hmin()),
+      hand_over_(scene.cracks.hand_over) {
   for (const auto& b : scene.bodies) body_names_.push_back(b.name);
 }
 
@@ -79,12 +79,8 @@ std::vector<Cracks::Candidate> Cracks::failed_vertices(const std::vector<Materia
   return out;
 }
 
-// Whether (x, y) lies alongside a crack's faces: the crack markers within the shield
-// distance (with their images beyond a mirror side, where the crack goes on) form an
-// elongated cloud (its variances at least 4 to 1) that passes the point at least half a
-// cell to the side and stretches more than a cell beyond it both ways. A point on the
-// crack's line (a gap in it) or ahead of its end is not shielded, nor is one beside a lone
-// loop: the crack grows there.
+// Whether the failed vertex at (x, y) is shielded: damaged material that a crack or the
+// body's surface has already relieved (see shielded_by for "alongside").
 bool Cracks::shielded(const std::vector<Front>& loops, const std::vector<const Front*>& surfaces, double x,
                       double y) const {
   const double h = grid_.hmin(), local = 2.0 * h;
@@ -117,6 +113,12 @@ double Cracks::link_distance(const Front& f, double x, double y) {
   return std::sqrt(d2);
 }
 
+// Whether (x, y) lies alongside a front: its markers within the radius (with their images
+// beyond a mirror side, where a crack goes on; a surface's markers on such a side left
+// out) form an elongated cloud (variances at least 4 to 1) that passes the point at least
+// half a cell to the side and reaches to within half a cell of its projection both ways. A
+// point on a crack's line in a gap of it, ahead of its end by half a cell or more, or beside
+// a lone loop is not alongside: the crack grows there.
 bool Cracks::shielded_by(const Front& f, double x, double y, double radius) const {
   if (!(radius > 0.0)) return false;
   const Grid& g = grid_;
