@@ -116,7 +116,8 @@ double Cracks::link_distance(const Front& f, double x, double y) {
 // Whether (x, y) lies alongside a front: its markers within the radius (with their images
 // beyond a mirror side, where a crack goes on; a surface's markers on such a side left
 // out) form an elongated cloud (variances at least 4 to 1) that passes the point at least
-// half a cell to the side and reaches to within half a cell of its projection both ways. A
+// half a cell to the side, stretches two cells at least and reaches to within half a cell
+// of its projection both ways. A
 // point on a crack's line in a gap of it, ahead of its end by half a cell or more, or beside
 // a lone loop is not alongside: the crack grows there.
 bool Cracks::shielded_by(const Front& f, double x, double y, double radius) const {
@@ -165,11 +166,16 @@ bool Cracks::shielded_by(const Front& f, double x, double y, double radius) cons
   if (std::fabs(-mx * ty + my * tx) < 0.5 * h) {
     if (link_distance(f, x, y) >= 0.5 * h) return false;
   }
-  double lo = 0.0, hi = 0.0;
+  double lo = 1e300, hi = -1e300;
   for (std::size_t k = 0; k < px.size(); ++k) {
     const double s = px[k] * tx + py[k] * ty;
     lo = std::min(lo, s), hi = std::max(hi, s);
   }
+  // A piece of crack at least two cells long: the few markers of a small loop at the edge
+  // of the radius make an elongated cloud too, across the crack (the spall crack of the
+  // 6 km/s sphere at 0.1 mm stayed a dotted line of 0.13 mm pieces 0.27 mm apart, each
+  // gap's failed vertices "beside" the arc of the next piece's end).
+  if (hi - lo < 2.0 * h) return false;
   // Beside the crack's end within half a cell counts as beside it (the corner of a band);
   // half a cell or more ahead of it, as ahead (a kink of 45 degrees grows).
   return lo < 0.5 * h && hi > -0.5 * h;
