@@ -4,10 +4,11 @@
 usage: check_spall_1d_cracks.py OUT
 OUT holds the damage-only run's summary.json and cracks/summary.json. Bounds from the
 measured levels (make spall-1d, 10 to 80 cells per mm, 2 mm on 6 mm at 800 m/s): the scab
-thickness was -18.5, -11.4, -1.0, -0.6 % off the damage-only spall plane, its velocity -24,
+thickness was -20.7, -11.3, -1.2, -0.6 % off the damage-only spall plane, its velocity -13,
 -9, -6, -3 % off the damage-only layer's at the first failure, the target's mass error
--1.37, +0.28, +0.69, +1.29 %; at 10 cells/mm the scab must come off as those figures say,
-each bound a little beyond the coarse level's value (a regression guard, not a target).
+-1.06, +0.54, +1.18, +1.34 % (this test's checkpoint times: -20.7 %, -13 %, -0.92 %); at 10
+cells/mm the scab must come off as those figures say, each bound a little beyond the
+coarse level's value (a regression guard, not a target).
 """
 import json
 import sys
@@ -25,14 +26,14 @@ def main():
         thick = m["scab_thickness_mm"] / dmg["spall_plane_depth_mm"] - 1
         speed = m["scab_velocity_m_s"] / dmg["layer_velocity_at_first_failure_m_s"] - 1
         mass = m["conservation"]["materials"]["al_target"]["mass_pct"]
-        if not -0.22 <= thick <= 0.05:
-            errors.append("scab thickness %.3f mm is %.1f %% off the spall plane %.3f mm (measured -18.5 %%)" % (
+        if not -0.23 <= thick <= 0.05:
+            errors.append("scab thickness %.3f mm is %.1f %% off the spall plane %.3f mm (measured -20.7 %%)" % (
                 m["scab_thickness_mm"], 100 * thick, dmg["spall_plane_depth_mm"]))
-        if not -0.28 <= speed <= 0.05:
-            errors.append("scab velocity %.1f m/s is %.1f %% off the layer's %.1f m/s (measured -24 %%)" % (
+        if not -0.18 <= speed <= 0.05:
+            errors.append("scab velocity %.1f m/s is %.1f %% off the layer's %.1f m/s (measured -13 %%)" % (
                 m["scab_velocity_m_s"], 100 * speed, dmg["layer_velocity_at_first_failure_m_s"]))
-        if not abs(mass) <= 1.6:
-            errors.append("target mass error %.3f %% beyond 1.6 %% (measured -1.37 %%)" % mass)
+        if not abs(mass) <= 1.3:
+            errors.append("target mass error %.3f %% beyond 1.3 %% (measured -0.92 %%)" % mass)
     cracks = m.get("cracks", {})
     if not cracks or cracks.get("count", 0) < 1:
         errors.append("metrics.cracks has no crack")
