@@ -22,7 +22,6 @@ namespace crater::multimaterial {
 // and kept the acoustic solution.
 struct CouplingCounts {
   long contact = 0, free = 0, repaired = 0, acoustic = 0;
-  long thin = 0;  // of the free ones: in a void thinner than two cells (ghost_fluid.cpp)
 };
 
 class InterfaceCoupling {

@@ -96,7 +96,7 @@ void GhostFluidCoupling::fill_material(std::vector<Material>& mats, std::size_t 
   auto& V = m.solver->vertices();
   double Ud[kMaxComponents];
   m.physics->to_conserved(m.dormant.data(), Ud);
-  long contacts = 0, frees = 0, repaired = 0, acoustic = 0, thin = 0;
+  long contacts = 0, frees = 0, repaired = 0, acoustic = 0;
   // The interface power on m as a level-set surface integral, sum of t.u* delta(phi) dV over
   // the contact ghosts within the budgets' Heaviside width (one side of the smoothed delta,
   // hence the factor 2): the same smoothing as the budgets' content. Each pair of materials
@@ -112,7 +112,7 @@ void GhostFluidCoupling::fill_material(std::vector<Material>& mats, std::size_t 
   m.free_ghost.assign(g.node_count(), 0);
   // Writes only vertices outside m's region and reads only vertices inside it (probes),
   // so the order of the vertices does not matter and threads give the same result.
-#pragma omp parallel for schedule(dynamic, 4) reduction(+ : contacts, frees, repaired, acoustic, thin, power[:nm])
+#pragma omp parallel for schedule(dynamic, 4) reduction(+ : contacts, frees, repaired, acoustic, power[:nm])
   for (int j = 0; j <= g.cells[1]; ++j) {
     double wa[kMaxComponents], wb[kMaxComponents], wg[kMaxComponents], U[kMaxComponents];
     for (int i = 0; i <= g.cells[0]; ++i) {
@@ -131,7 +131,7 @@ void GhostFluidCoupling::fill_material(std::vector<Material>& mats, std::size_t 
       if (thin_voids_ && thin_void_ghost(m, i, j, wg)) {
         m.physics->to_conserved(wg, U);
         put(U);
-        ++frees, ++thin;
+        ++frees;
         continue;
       }
       double nx = (m.phi[g.node(i + 1, j)] - m.phi[g.node(i - 1, j)]) / (2 * g.h(0));
@@ -224,7 +224,6 @@ void GhostFluidCoupling::fill_material(std::vector<Material>& mats, std::size_t 
   n.free += frees;
   n.repaired += repaired;
   n.acoustic += acoustic;
-  n.thin += thin;
 }
 
 // A ghost vertex with its own material on two opposite sides (i - 1 and i + 1, or j - 1 and
