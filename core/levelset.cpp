@@ -87,6 +87,25 @@ void inside_flags(const std::vector<double>& X, const std::vector<double>& Y, co
   }
 }
 
+// Of the loop (x, y): keeps the part of the loop where s * (coordinate[axis] - bound) >= 0.
+void clip_side(std::vector<double>& x, std::vector<double>& y, int axis, double bound, double s) {
+  std::vector<double> ox, oy;
+  const std::size_t n = x.size();
+  auto coord = [&](std::size_t k) { return axis == 0 ? x[k] : y[k]; };
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t l = (k + 1) % n;
+    const double dk = s * (coord(k) - bound), dl = s * (coord(l) - bound);
+    if (dk >= 0) ox.push_back(x[k]), oy.push_back(y[k]);
+    if ((dk >= 0) != (dl >= 0)) {
+      const double t = dk / (dk - dl);
+      double cx = x[k] + t * (x[l] - x[k]), cy = y[k] + t * (y[l] - y[k]);
+      (axis == 0 ? cx : cy) = bound;  // exactly on the side, so that the side's edges are found
+      ox.push_back(cx), oy.push_back(cy);
+    }
+  }
+  x.swap(ox), y.swap(oy);
+}
+
 }  // namespace
 
 double heaviside(double phi, double eps) {
@@ -264,6 +283,13 @@ double levelset_area(const std::vector<double>& phi, const Grid& g, double width
   for (int j = 0; j < g.cells[1]; ++j)
     for (int i = 0; i < g.cells[0]; ++i) a += heaviside(-phi[g.cell(i, j)], eps);
   return a * g.h(0) * g.h(1);
+}
+
+void clip_to_grid_box(const Grid& g, std::vector<double>& x, std::vector<double>& y) {
+  for (int axis = 0; axis < 2 && !x.empty(); ++axis) {
+    clip_side(x, y, axis, g.lower[axis], 1.0);
+    if (!x.empty()) clip_side(x, y, axis, g.upper[axis], -1.0);
+  }
 }
 
 bool point_inside(const Front& f, double x, double y) {

@@ -42,6 +42,9 @@ double front_length(const Front& f);
 // width_cells * h (0: sharp indicator).
 double levelset_area(const std::vector<double>& phi, const Grid& g,
                      double width_cells = kHeavisideWidthCells);
+// The closed loop (x, y) clipped to the grid's box (Sutherland-Hodgman, side by side; the
+// points where it crosses a side lie exactly on it): a crack's part inside the grid.
+void clip_to_grid_box(const Grid& g, std::vector<double>& x, std::vector<double>& y);
 // Crossing parity (mirror closure for ends_on_axis); false for open fronts.
 bool point_inside(const Front& f, double x, double y);
 

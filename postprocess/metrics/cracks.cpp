@@ -5,6 +5,8 @@
 #include <cstdlib>
 #include <limits>
 
+#include "core/levelset.hpp"
+
 namespace crater {
 
 int crack_number(const std::string& name) {
@@ -20,25 +22,6 @@ int crack_number(const std::string& name) {
 
 namespace {
 
-// Keeps the part of the loop where s * (coordinate[axis] - bound) >= 0.
-void clip_side(std::vector<double>& x, std::vector<double>& y, int axis, double bound, double s) {
-  std::vector<double> ox, oy;
-  const std::size_t n = x.size();
-  auto coord = [&](std::size_t k) { return axis == 0 ? x[k] : y[k]; };
-  for (std::size_t k = 0; k < n; ++k) {
-    const std::size_t l = (k + 1) % n;
-    const double dk = s * (coord(k) - bound), dl = s * (coord(l) - bound);
-    if (dk >= 0) ox.push_back(x[k]), oy.push_back(y[k]);
-    if ((dk >= 0) != (dl >= 0)) {
-      const double t = dk / (dk - dl);
-      double cx = x[k] + t * (x[l] - x[k]), cy = y[k] + t * (y[l] - y[k]);
-      (axis == 0 ? cx : cy) = bound;  // exactly on the side, so that the side's edges are found
-      ox.push_back(cx), oy.push_back(cy);
-    }
-  }
-  x.swap(ox), y.swap(oy);
-}
-
 // Whether the edge (a, b) runs along a side of the grid's box.
 bool along_side(const Grid& g, double xa, double ya, double xb, double yb) {
   const double tol = 1e-9 * g.hmin();
@@ -47,13 +30,6 @@ bool along_side(const Grid& g, double xa, double ya, double xb, double yb) {
 }
 
 }  // namespace
-
-void clip_to_box(const Grid& g, std::vector<double>& x, std::vector<double>& y) {
-  for (int axis = 0; axis < 2 && !x.empty(); ++axis) {
-    clip_side(x, y, axis, g.lower[axis], 1.0);
-    if (!x.empty()) clip_side(x, y, axis, g.upper[axis], -1.0);
-  }
-}
 
 CrackFigures crack_figures(const Front& f, const Grid& g) {
   CrackFigures c;
@@ -67,7 +43,7 @@ CrackFigures crack_figures(const Front& f, const Grid& g) {
       for (double t : values)
         if (std::isfinite(t) && !(t >= c.nucleation_time_s)) c.nucleation_time_s = t;
   std::vector<double> x = f.x, y = f.y;
-  clip_to_box(g, x, y);
+  clip_to_grid_box(g, x, y);
   const std::size_t n = x.size();
   double perimeter = 0, twice_area = 0;
   for (std::size_t k = 0; k < n; ++k) {

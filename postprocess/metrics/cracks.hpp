@@ -29,8 +29,6 @@ struct CrackFigures {
 
 // The number after the last ".crack" of a front's name; -1 if none follows it.
 int crack_number(const std::string& name);
-// The loop of (x, y) clipped to the grid's box (Sutherland-Hodgman, side by side).
-void clip_to_box(const Grid& g, std::vector<double>& x, std::vector<double>& y);
 CrackFigures crack_figures(const Front& f, const Grid& g);
 // Every crack front of s, in checkpoint order.
 std::vector<CrackFigures> cracks_of(const RunState& s);

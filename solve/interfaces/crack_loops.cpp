@@ -27,16 +27,6 @@ struct Box {
 
 P at(const Front& f, std::size_t k) { return {f.x[k % f.size()], f.y[k % f.size()]}; }
 
-// Signed area of a closed loop (shoelace), positive counter-clockwise.
-double loop_area(const Front& f) {
-  double a = 0.0;
-  for (std::size_t k = 0; k < f.size(); ++k) {
-    const P p = at(f, k), q = at(f, k + 1);
-    a += 0.5 * (p.x * q.y - q.x * p.y);
-  }
-  return a;
-}
-
 // Distance between two boxes (0 when they overlap).
 double box_gap(const Box& a, const Box& b) {
   const double dx = std::max({0.0, a.x0 - b.x1, b.x0 - a.x1});
@@ -278,6 +268,12 @@ double loop_gap(const Front& a, const Front& b) {
   return best;
 }
 
+double point_gap(const Front& f, double x, double y) {
+  double best = kInf;
+  for (std::size_t k = 0; k < f.link_count(); ++k) best = std::min(best, point_segment_dist({x, y}, at(f, k), at(f, k + 1)));
+  return best;
+}
+
 LoopMerge merge_loops(const Front& a, const Front& b, double merge_distance, Front& out) {
   attribute_map(a, b);  // the same attributes on both, whatever the outcome
   const std::vector<char> a_in = markers_inside(a, b, front_box(b));
@@ -303,8 +299,8 @@ LoopMerge merge_loops(const Front& a, const Front& b, double merge_distance, Fro
     // 1.6e-4 mm^2 gave a "union" of 23 markers and 8.3e-4 mm^2; the crack was gone and the
     // failed vertices it had covered nucleated again). Then the larger loop stands for
     // the union (what of the smaller lies outside it is lost).
-    const double area_a = loop_area(a), area_b = loop_area(b);
-    if (loop_area(assemble(a, b, seq)) < std::max(area_a, area_b) - std::min(std::fabs(area_a), std::fabs(area_b))) {
+    const double area_a = polygon_area(a), area_b = polygon_area(b);
+    if (polygon_area(assemble(a, b, seq)) < std::max(area_a, area_b) - std::min(std::fabs(area_a), std::fabs(area_b))) {
       const int larger = area_b > area_a ? 1 : 0;
       seq.clear();
       for (std::size_t k = 0; k < (larger ? b : a).size(); ++k) seq.push_back({larger, k});

@@ -26,6 +26,9 @@ Front crack_loop(const std::string& name, const std::string& body, double xc, do
 // the best distance so far are skipped, so far loops cost O(links), not O(links^2).
 double loop_gap(const Front& a, const Front& b);
 
+// Distance from (x, y) to the nearest link of a loop (infinite for a loop without links).
+double point_gap(const Front& f, double x, double y);
+
 enum class LoopMerge { none, swallowed, joined, bridged };
 
 // Merges loop b into loop a by surgery on their marker lists; `out` gets a's name, body

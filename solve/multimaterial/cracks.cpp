@@ -93,24 +93,10 @@ bool Cracks::shielded(const std::vector<Front>& loops, const std::vector<const F
   // across it, so the failed material there is no new crack, except where a crack comes
   // within the merge distance (its end grows on to the surface).
   for (const auto& f : loops)
-    if (link_distance(f, x, y) < merge_distance_) return false;
+    if (point_gap(f, x, y) < merge_distance_) return false;
   for (const Front* f : surfaces)
     if (shielded_by(*f, x, y, local)) return true;
   return false;
-}
-
-// Distance from (x, y) to the nearest link of a closed loop.
-double Cracks::link_distance(const Front& f, double x, double y) {
-  double d2 = 1e300;
-  const std::size_t n = f.size();
-  for (std::size_t k = 0; k < f.link_count(); ++k) {
-    const std::size_t l = (k + 1) % n;
-    const double ex = f.x[l] - f.x[k], ey = f.y[l] - f.y[k], wx = x - f.x[k], wy = y - f.y[k];
-    const double ee = ex * ex + ey * ey;
-    const double u = ee > 0 ? std::clamp((wx * ex + wy * ey) / ee, 0.0, 1.0) : 0.0;
-    d2 = std::min(d2, (wx - u * ex) * (wx - u * ex) + (wy - u * ey) * (wy - u * ey));
-  }
-  return std::sqrt(d2);
 }
 
 // Whether (x, y) lies alongside a front: its markers within the radius (with their images
@@ -164,7 +150,7 @@ bool Cracks::shielded_by(const Front& f, double x, double y, double radius) cons
   // that fails at once. One on the line but by a face is beside the crack: it is the
   // failed material of the face that the crack's opening carries past the vertex.
   if (std::fabs(-mx * ty + my * tx) < 0.5 * h) {
-    if (link_distance(f, x, y) >= 0.5 * h) return false;
+    if (point_gap(f, x, y) >= 0.5 * h) return false;
   }
   double lo = 1e300, hi = -1e300;
   for (std::size_t k = 0; k < px.size(); ++k) {
@@ -183,36 +169,12 @@ bool Cracks::shielded_by(const Front& f, double x, double y, double radius) cons
 
 namespace {
 
-// The part of a crack's inside that lies in the grid (a crack beyond a mirror side is its
-// image there), as a polygon: the loop clipped to the grid's box (Sutherland-Hodgman).
-void clip_to_grid(const Front& f, const Grid& g, std::vector<double>& X, std::vector<double>& Y) {
-  X = f.x, Y = f.y;
-  for (int side = 0; side < 4; ++side) {
-    const int axis = side / 2;
-    const double bound = side % 2 ? g.upper[axis] : g.lower[axis];
-    auto in = [&](double x, double y) { const double v = axis ? y : x; return side % 2 ? v <= bound : v >= bound; };
-    std::vector<double> x2, y2;
-    const std::size_t n = X.size();
-    for (std::size_t k = 0; k < n; ++k) {
-      const std::size_t l = (k + 1) % n;
-      const bool a = in(X[k], Y[k]), b = in(X[l], Y[l]);
-      if (a) x2.push_back(X[k]), y2.push_back(Y[k]);
-      if (a != b) {
-        const double va = axis ? Y[k] : X[k], vb = axis ? Y[l] : X[l];
-        const double s = (bound - va) / (vb - va);
-        x2.push_back(X[k] + s * (X[l] - X[k])), y2.push_back(Y[k] + s * (Y[l] - Y[k]));
-      }
-    }
-    X.swap(x2), Y.swap(y2);
-    if (X.size() < 3) return X.clear(), Y.clear();
-  }
-}
-
 // The crack's inside in the grid weighted as the budgets weight content: its area, or in
 // r-z its first moment about the axis (the integral of r dA, per radian, as se_moment).
 double budget_area(const Front& f, const Grid& g) {
-  std::vector<double> X, Y;
-  clip_to_grid(f, g, X, Y);
+  // The part of it that lies in the grid (a crack beyond a mirror side is its image there).
+  std::vector<double> X = f.x, Y = f.y;
+  clip_to_grid_box(g, X, Y);
   double a = 0.0, m = 0.0;
   for (std::size_t k = 0; k < X.size(); ++k) {
     const std::size_t l = (k + 1) % X.size();

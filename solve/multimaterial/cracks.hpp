@@ -60,7 +60,6 @@ class Cracks {
   };
   bool shielded(const std::vector<Front>& loops, const std::vector<const Front*>& surfaces, double x, double y) const;
   bool shielded_by(const Front& front, double x, double y, double radius) const;
-  static double link_distance(const Front& f, double x, double y);
   std::vector<Candidate> failed_vertices(const std::vector<Material>& mats, const LevelSets& ls) const;
   void hand_over(Material& m, int body, const std::vector<Candidate>& failed, double grown);
 

@@ -81,14 +81,13 @@ void FrontMotion::advance_crack(Front& f, const Material& m, double dt) const {
   std::vector<double> u(n, 0.0), v(n, 0.0);
   double w[kMaxComponents];
   for (std::size_t k = 0; k < n; ++k) {
-    const std::size_t a = (k + n - 1) % n, b = (k + 1) % n;
+    const std::size_t a = (k + n - 1) % n;
     double nx = 0.0, ny = 0.0;
     for (std::size_t l : {a, k}) {
       const std::size_t r = (l + 1) % n;
       const double dx = f.x[r] - f.x[l], dy = f.y[r] - f.y[l], len = std::hypot(dx, dy);
       if (len > 0.0) nx += dy / len, ny -= dx / len;
     }
-    (void)b;
     const double nn = std::hypot(nx, ny);
     if (!(nn > 0.0)) continue;
     double px = f.x[k] + d * nx / nn, py = f.y[k] + d * ny / nn, su = 1.0, sv = 1.0;
