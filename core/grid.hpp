@@ -83,4 +83,7 @@ struct Grid {
   }
 };
 
+// "<nx>x<ny>": a level's tag in the names of its files.
+inline std::string cells_tag(const Grid& g) { return std::to_string(g.cells[0]) + "x" + std::to_string(g.cells[1]); }
+
 }  // namespace crater

@@ -70,7 +70,7 @@ void parse_grid(SceneTable t, Scene& s) {
 }
 
 void parse_boundary(SceneTable t, Scene& s) {
-  static const std::vector<std::string> kinds = {"axis", "wall", "outflow", "inflow", "periodic"};
+  static const std::vector<std::string> kinds = {"axis", "wall", "clamped", "outflow", "inflow", "periodic"};
   static const char* keys[4] = {"x_low", "x_high", "y_low", "y_high"};
   bool on_axis = s.grid.axisymmetric() && s.grid.lower[0] == 0.0;
   for (int k = 0; k < 4; ++k) {

@@ -22,6 +22,7 @@ cese::Boundaries scheme_boundaries(const Scene& scene) {
     const std::string& b = scene.boundary[k];
     bc[k].kind = b == "axis"       ? cese::Boundary::axis
                  : b == "wall"     ? cese::Boundary::slip_wall
+                 : b == "clamped"  ? cese::Boundary::clamped_wall
                  : b == "inflow"   ? cese::Boundary::inflow
                  : b == "periodic" ? cese::Boundary::periodic
                                    : cese::Boundary::outflow;

@@ -10,6 +10,7 @@
 #include "postprocess/metrics/fragments.hpp"
 #include "postprocess/metrics/impact_1d.hpp"
 #include "postprocess/metrics/materials_budget.hpp"
+#include "postprocess/metrics/plugging.hpp"
 #include "postprocess/metrics/spall_1d.hpp"
 #include "postprocess/metrics/taylor.hpp"
 #include "postprocess/metrics/wilkins_free.hpp"
@@ -29,7 +30,7 @@ void compare_with_reference(MetricList& m, const CaseReference& r) {
 }  // namespace
 
 const std::vector<std::string>& metrics_families() {
-  static const std::vector<std::string> f = {"taylor", "impact-1d", "wilkins-free", "spall-1d", "spall"};
+  static const std::vector<std::string> f = {"taylor", "impact-1d", "wilkins-free", "spall-1d", "spall", "plugging"};
   return f;
 }
 
@@ -74,6 +75,8 @@ void CaseMetrics::add_level(Json& metrics, const RunFolder& run, const RunState&
   } else if (request_.family == "spall") {
     lf.figures =
         crater_metrics(final, out_ + "/crater_" + std::to_string(g.cells[0]) + "x" + std::to_string(g.cells[1]) + ".csv");
+  } else if (request_.family == "plugging") {
+    lf.figures = plugging_metrics(run, b, out_);
   }
   compare_with_reference(lf.figures, reference_);
   lf.figures.into(metrics);
@@ -95,6 +98,9 @@ void CaseMetrics::finish(Json& summary) const {
     summary["convergence"] = convergence_json(
         levels_, {"crater_depth_mm", "crater_radius_mm", "lip_height_mm", "rear_bulge_mm", "spall_radius_mm",
                   "spall_layer_mm", "ligament_mm", "spall_opening_mm"});
+  if (request_.family == "plugging")
+    summary["convergence"] = convergence_json(
+        levels_, {"residual_velocity_m_s", "plug_mass_g", "plug_velocity_m_s", "projectile_kinetic_loss_pct"});
   if (request_.family == "impact-1d" || request_.family == "wilkins-free" || request_.family == "spall-1d")
     summary["reference"] = case_reference_;
   for (const auto& [key, value] : reference_.top_level) summary[key] = value;

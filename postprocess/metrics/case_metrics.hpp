@@ -15,6 +15,9 @@
 //   spall-1d  plate-impact spall with void growth (postprocess/metrics/spall_1d.hpp): the
 //            spall plane, first failure, peak porosity, the rear free-surface velocity's
 //            pull-back and spall strength, the peak tension; the convergence table.
+//   plugging  a projectile through a plate (postprocess/metrics/plugging.hpp): the residual
+//            velocity and its settling, the plug's separation, mass and velocity, the
+//            outcome below the ballistic limit; projectile_<nx>x<ny>.csv per level.
 // A --reference FILE.toml adds the comparison with measured figures (reference_file.hpp).
 // Level by level, coarse to fine; finish() writes what spans the levels and the finest
 // level's budget.csv.

@@ -136,8 +136,6 @@ Crossing release_crossing(const exact::EpMaterial& mat, double speed, double F, 
   return c;
 }
 
-std::string cells_tag(const Grid& g) { return std::to_string(g.cells[0]) + "x" + std::to_string(g.cells[1]); }
-
 struct Plates {
   double F, T, V;
 };

@@ -87,8 +87,6 @@ double release_time(const std::vector<double>& times, const std::vector<double>&
   return kNaN;
 }
 
-std::string cells_tag(const Grid& g) { return std::to_string(g.cells[0]) + "x" + std::to_string(g.cells[1]); }
-
 }  // namespace
 
 MetricList wilkins_free_metrics(const RunFolder& run, const std::string& out_dir) {

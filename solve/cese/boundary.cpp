@@ -49,10 +49,15 @@ void BoundaryFill::fill(Level& L, int side, int k, int pos) const {
     case Boundary::mirror:
     case Boundary::axis:
     case Boundary::slip_wall:
+    case Boundary::clamped_wall:
       // Reflection normal to the side: odd components flip, and so does the derivative
-      // along the normal of each component relative to the component.
+      // along the normal of each component relative to the component. A clamped wall's
+      // image is rotated instead of reflected: a component's sign is its parity under both
+      // mirrors (both momenta odd, the shear stress even).
       for (int c = 0; c < nc_; ++c) {
-        const double par = physics_->parity(c, axis);
+        const double par = sides_[side].kind == Boundary::clamped_wall
+                               ? double(physics_->parity(c, axis) * physics_->parity(c, 1 - axis))
+                               : double(physics_->parity(c, axis));
         L.U[c][pg] = par * L.U[c][ps];
         if (axis == 0) {
           L.Ux[c][pg] = -par * L.Ux[c][ps];
@@ -92,7 +97,7 @@ void BoundaryFill::fill_velocity(std::vector<double>& u, std::vector<double>& v,
   const int n = grid_.cells[side / 2];
   const bool lower = side % 2 == 0;
   const Boundary kind = sides_[side].kind;
-  const bool mirror = kind == Boundary::mirror || kind == Boundary::axis || kind == Boundary::slip_wall;
+  const bool mirror = is_wall_like(kind);
   if (kind == Boundary::periodic)
     throw std::logic_error("cese: a periodic side has no physical boundary rule");
   const int gn = lower ? -k : n + k;
@@ -102,7 +107,7 @@ void BoundaryFill::fill_velocity(std::vector<double>& u, std::vector<double>& v,
   std::vector<double>& normal = side < 2 ? u : v;
   std::vector<double>& tangential = side < 2 ? v : u;
   normal[pg] = mirror ? -normal[ps] : normal[ps];
-  tangential[pg] = tangential[ps];
+  tangential[pg] = kind == Boundary::clamped_wall ? -tangential[ps] : tangential[ps];
 }
 
 }  // namespace crater::cese

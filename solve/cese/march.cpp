@@ -74,7 +74,7 @@ bool Solver::clipped_side(int side) const {
   if (!grid_.on_domain_side(side)) return false;  // a neighbour block's side: interior
   const Boundary k = bc_[side].kind;
   if (side == 0 && grid_.lower[0] == 0.0) return true;
-  return k == Boundary::mirror || k == Boundary::axis || k == Boundary::slip_wall;
+  return is_wall_like(k);
 }
 
 // r-weighted content of a solution point: (1/(dx dy)) int r U = w0 U + w1 U_x over its

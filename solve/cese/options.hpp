@@ -56,16 +56,26 @@ struct Options {
 
 // Boundary kinds, one per side. mirror: symmetry plane (ghost = reflection, odd components
 // change sign); axis: the r = 0 axis of an r-z grid (a mirror, and the physics uses its
-// on-axis source limits); slip_wall: a mirror as well for inviscid physics; outflow:
-// non-reflecting zero-gradient copy of state and derivatives; inflow: a fixed state with
-// zero derivatives; periodic: wraps to the opposite side.
-enum class Boundary { mirror, axis, slip_wall, outflow, inflow, periodic };
+// on-axis source limits); slip_wall: a mirror as well for inviscid physics; clamped_wall:
+// a rigid wall that holds the material in both directions (a clamped plate's edge): the
+// ghost is the state rotated by 180 degrees about the wall's face, so both momenta flip
+// and the shear stress does not (the wall carries it); outflow: non-reflecting
+// zero-gradient copy of state and derivatives; inflow: a fixed state with zero
+// derivatives; periodic: wraps to the opposite side.
+enum class Boundary { mirror, axis, slip_wall, clamped_wall, outflow, inflow, periodic };
+
+// A side whose ghosts are an image of the domain (reflected or rotated): no material
+// crosses it.
+inline bool is_wall_like(Boundary b) {
+  return b == Boundary::mirror || b == Boundary::axis || b == Boundary::slip_wall || b == Boundary::clamped_wall;
+}
 
 inline const char* to_string(Boundary b) {
   switch (b) {
     case Boundary::mirror: return "mirror";
     case Boundary::axis: return "axis";
     case Boundary::slip_wall: return "slip_wall";
+    case Boundary::clamped_wall: return "clamped_wall";
     case Boundary::outflow: return "outflow";
     case Boundary::inflow: return "inflow";
     case Boundary::periodic: return "periodic";

@@ -91,10 +91,13 @@ void FrontMotion::advance_crack(Front& f, const Material& m, double dt) const {
     const double nn = std::hypot(nx, ny);
     if (!(nn > 0.0)) continue;
     double px = f.x[k] + d * nx / nn, py = f.y[k] + d * ny / nn, su = 1.0, sv = 1.0;
-    if (sides_.mirror[0] && px < g.lower[0]) px = 2 * g.lower[0] - px, su = -1.0;
-    if (sides_.mirror[1] && px > g.upper[0]) px = 2 * g.upper[0] - px, su = -1.0;
-    if (sides_.mirror[2] && py < g.lower[1]) py = 2 * g.lower[1] - py, sv = -1.0;
-    if (sides_.mirror[3] && py > g.upper[1]) py = 2 * g.upper[1] - py, sv = -1.0;
+    // The image across a mirror side moves with the normal velocity flipped; across a
+    // clamped wall with both flipped.
+    const auto& cl = sides_.clamped;
+    if (sides_.mirror[0] && px < g.lower[0]) px = 2 * g.lower[0] - px, su = -1.0, sv = cl[0] ? -1.0 : sv;
+    if (sides_.mirror[1] && px > g.upper[0]) px = 2 * g.upper[0] - px, su = -1.0, sv = cl[1] ? -1.0 : sv;
+    if (sides_.mirror[2] && py < g.lower[1]) py = 2 * g.lower[1] - py, sv = -1.0, su = cl[2] ? -1.0 : su;
+    if (sides_.mirror[3] && py > g.upper[1]) py = 2 * g.upper[1] - py, sv = -1.0, su = cl[3] ? -1.0 : su;
     if (!probe(g, m, px, py, w)) continue;
     u[k] = su * w[1], v[k] = sv * w[2];
   }

@@ -50,7 +50,8 @@ SideRules SideRules::of(const cese::Boundaries& bc) {
   SideRules r;
   for (int k = 0; k < 4; ++k) {
     const cese::Boundary b = bc[std::size_t(k)].kind;
-    r.wall[std::size_t(k)] = b == cese::Boundary::slip_wall || b == cese::Boundary::mirror;
+    r.wall[std::size_t(k)] = b == cese::Boundary::slip_wall || b == cese::Boundary::mirror || b == cese::Boundary::clamped_wall;
+    r.clamped[std::size_t(k)] = b == cese::Boundary::clamped_wall;
     r.mirror[std::size_t(k)] = r.wall[std::size_t(k)] || b == cese::Boundary::axis;
     r.open[std::size_t(k)] = b == cese::Boundary::outflow;
   }

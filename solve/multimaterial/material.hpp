@@ -37,6 +37,7 @@ struct SideRules {
   std::array<bool, 4> wall{};    // a rigid wall: markers stay on it, a face on it is no interface
   std::array<bool, 4> mirror{};  // a wall or the axis: zero normal velocity, mirror ghosts
   std::array<bool, 4> open{};    // outflow: a body on it continues beyond the grid
+  std::array<bool, 4> clamped{}; // a clamped wall: the tangential velocity vanishes too
   static SideRules of(const cese::Boundaries& bc);
 };
 

@@ -202,7 +202,8 @@ TEST(Halo, SerialExchangeNeedsTheWholeGrid) {
 }
 
 // Vertex ghosts of a node velocity field: each ghost vertex holds the value at its image,
-// the normal component reversed once per mirror crossed (corners cross two).
+// the normal component reversed once per mirror crossed (corners cross two), and the
+// tangential one as well where the side is a clamped wall.
 void check_velocity_ghosts(const cese::Boundaries& sides, Geometry geometry) {
   Grid g = test::square(6, 1.0, geometry);
   g.cells = {6, 5};
@@ -213,23 +214,25 @@ void check_velocity_ghosts(const cese::Boundaries& sides, Geometry geometry) {
       u[g.node(i, j)] = 1 + i + 10 * j, v[g.node(i, j)] = -(100 + i + 10 * j);
   s.halo().exchange_velocity(u, v);
   // Image index along an axis of ghost index a, and whether a mirror was crossed.
-  auto image = [&](int axis, int a, bool& flip) {
+  auto image = [&](int axis, int a, bool& flip, bool& clamped) {
     const int n = g.cells[axis];
     if (a >= 0 && a <= n) return a;
     const cese::Boundary kind = sides[std::size_t(2 * axis + (a > n))].kind;
     if (kind == Boundary::periodic) return a < 0 ? n + a : a - n;
     if (kind == Boundary::outflow || kind == Boundary::inflow) return a < 0 ? 0 : n;
     flip = true;
+    clamped = kind == Boundary::clamped_wall;
     return a < 0 ? -a : 2 * n - a;
   };
   int checked = 0;
   for (int j = -g.ghost; j <= g.cells[1] + g.ghost; ++j)
     for (int i = -g.ghost; i <= g.cells[0] + g.ghost; ++i) {
-      bool fx = false, fy = false;
-      const int si = image(0, i, fx), sj = image(1, j, fy);
+      bool fx = false, fy = false, cx = false, cy = false;
+      const int si = image(0, i, fx, cx), sj = image(1, j, fy, cy);
+      const bool flip_u = fx != cy, flip_v = fy != cx;  // each flip reverses the sign once
       const std::size_t p = g.node(i, j), q = g.node(si, sj);
-      EXPECT_EQ(u[p], fx ? -u[q] : u[q]) << "u at vertex (" << i << ", " << j << ")";
-      EXPECT_EQ(v[p], fy ? -v[q] : v[q]) << "v at vertex (" << i << ", " << j << ")";
+      EXPECT_EQ(u[p], flip_u ? -u[q] : u[q]) << "u at vertex (" << i << ", " << j << ")";
+      EXPECT_EQ(v[p], flip_v ? -v[q] : v[q]) << "v at vertex (" << i << ", " << j << ")";
       ++checked;
     }
   EXPECT_EQ(checked, (6 + 1 + 4) * (5 + 1 + 4));
@@ -239,6 +242,14 @@ TEST(Halo, VelocityGhostsMirrorAtAxisAndWalls) {
   auto b = test::all_sides(Boundary::outflow);
   b[0].kind = Boundary::axis;
   b[2].kind = Boundary::slip_wall;
+  check_velocity_ghosts(b, Geometry::axisymmetric);
+}
+
+TEST(Halo, VelocityGhostsRotateAtClampedWalls) {
+  auto b = test::all_sides(Boundary::outflow);
+  b[0].kind = Boundary::axis;
+  b[1].kind = Boundary::clamped_wall;
+  b[2].kind = Boundary::clamped_wall;
   check_velocity_ghosts(b, Geometry::axisymmetric);
 }
 

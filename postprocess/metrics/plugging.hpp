@@ -1,0 +1,36 @@
+#pragma once
+// Plugging (crater-post --metrics plugging): a projectile body "projectile" (a cylinder of
+// radius a, the only body of its material) strikes a plate body "target" (a box of
+// thickness T), r-z. Per level:
+//   * the projectile's velocity along its initial direction at every step: the momentum /
+//     mass of its material's budget (the centre-of-mass velocity of what is in the grid);
+//   * the plate's pieces in every checkpoint (metrics/fragments.hpp). The plug is the
+//     heaviest piece other than the plate's main part (its heaviest piece) whose centre of
+//     mass lies within the projectile's radius (the mass-weighted mean radius of a disc of
+//     radius a is 2a/3) and that holds at least a tenth of the nominal plug, rho pi a^2 T;
+//     the other pieces are debris. The plate is perforated once a plug has separated: the
+//     first checkpoint with one bounds the separation time from above (to the output
+//     interval);
+//   * the residual velocity: the projectile's velocity at the end of the measured time,
+//     which is the run's end or the step before the projectile first loses 1e-4 of its mass
+//     through an open side (what is left in the grid is then no longer the whole
+//     projectile). It has settled when it moved by at most 1 % of the impact speed over the
+//     20 us before (plugging_settled); the drift is reported either way. Without a plug the
+//     residual velocity is 0 and the outcome says what the projectile did: "arrested" (its
+//     end velocity within 1 % of the impact speed of zero), "rebound" (moving back), or
+//     "penetrating" (still moving in: the run was too short to tell);
+//   * the plug's mass and velocity in the last checkpoint of the measured time that holds
+//     it whole (its lowest cell at least two cells above the grid's lower side).
+// Files: projectile_<nx>x<ny>.csv (t, velocity, mass of the projectile in the grid, every
+// step up to the measured end, thinned to at most 4000 rows).
+#include <string>
+
+#include "postprocess/metrics/budget_series.hpp"
+#include "postprocess/metrics/metric_list.hpp"
+#include "postprocess/run_folder.hpp"
+
+namespace crater {
+
+MetricList plugging_metrics(const RunFolder& run, const BudgetSeries& b, const std::string& out_dir);
+
+}  // namespace crater
