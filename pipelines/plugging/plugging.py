@@ -1,0 +1,286 @@
+#!/usr/bin/python3
+"""make plugging's and make plugging-mesh's tables and pictures from what crater-post wrote.
+
+usage: plugging.py table DIR PAPER_TABLE6_CSV RUN [RUN ...]
+       plugging.py mesh DIR PAPER_TABLE6_CSV
+table: reads DIR/RUN/post/summary.json (one level each: metrics of
+postprocess/metrics/plugging.hpp, conservation, wall time) and the projectile's history
+DIR/RUN/post/projectile_<nx>x<ny>.csv; writes
+  DIR/table6.csv     per impact speed: the residual velocity of the experiment (Borvik et
+                     al., as the paper's table 6 gives it), ours, the paper's, our error
+                     against the experiment, the plug, the outcome, the conservation errors
+                     and the cost
+  DIR/summary.json   the same rows, and the Recht-Ipson fits vr = a (vi^p - vbl^p)^(1/p) of
+                     ours and of the experiment (vbl: the ballistic limit)
+  DIR/residual.png   residual against impact velocity, with the fits
+  DIR/history.png    the projectile's velocity against time per impact speed
+  DIR/sequence.png   the perforation at the highest speed: the bodies (their level sets,
+                     cracks included) and the cracks' markers at up to six checkpoints
+mesh: reads DIR/summary.json (the levels of one speed); writes DIR/mesh.csv (per level:
+cell size, cells, wall time, cell updates/s, residual velocity, plug, kinetic-energy loss,
+dish, conservation errors) and DIR/mesh.png (the residual velocity and the plug against
+cell size and wall time, the experiment's residual velocity where table 6 has the speed) and
+DIR/sequence.png at the finest level.
+"""
+import csv
+import glob
+import json
+import math
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+
+def num(v):
+    return float(v) if isinstance(v, (int, float)) and not isinstance(v, bool) else math.nan
+
+
+def read_paper(path):
+    rows = {}
+    with open(path) as f:
+        for r in csv.DictReader(line for line in f if not line.startswith("#")):
+            rows[float(r["vi"])] = (float(r["vr_experiment"]), float(r["vr_paper"]))
+    return rows
+
+
+def recht_ipson(vi, vr):
+    """Least-squares fit of vr = a (vi^p - vbl^p)^(1/p) (0 below vbl) to (vi, vr): a grid
+    over p (1.5 to 4) and vbl (0 up to the lowest speed that perforated), a in closed form.
+    Returns (a, p, vbl, rms) or None without two perforating points."""
+    pts = [(x, y) for x, y in zip(vi, vr) if math.isfinite(x) and math.isfinite(y)]
+    perforating = [x for x, y in pts if y > 0]
+    if len(perforating) < 2:
+        return None
+    top = min(perforating)
+    best = None
+    for ip in range(0, 251):
+        p = 1.5 + 0.01 * ip
+        for ib in range(0, 1001):
+            vbl = top * ib / 1000.0
+            g = [(x ** p - vbl ** p) ** (1.0 / p) if x > vbl else 0.0 for x, _ in pts]
+            gg = sum(v * v for v in g)
+            if gg <= 0:
+                continue
+            a = sum(v * y for v, (_, y) in zip(g, pts)) / gg
+            a = min(max(a, 0.0), 1.0)  # the residual speed never exceeds the impact speed
+            rss = sum((a * v - y) ** 2 for v, (_, y) in zip(g, pts))
+            if best is None or rss < best[3]:
+                best = (a, p, vbl, rss)
+    a, p, vbl, rss = best
+    return a, p, vbl, math.sqrt(rss / len(pts))
+
+
+def fit_json(fit):
+    if fit is None:
+        return None
+    return {"ballistic_limit_m_s": fit[2], "recht_ipson_a": fit[0], "recht_ipson_p": fit[1], "rms_m_s": fit[3]}
+
+
+def fit_curve(fit, vmax):
+    a, p, vbl, _ = fit
+    xs = [vbl + (vmax - vbl) * k / 200.0 for k in range(201)]
+    return xs, [a * (x ** p - vbl ** p) ** (1.0 / p) if x > vbl else 0.0 for x in xs]
+
+
+def load(path):
+    with open(path) as f:
+        return json.load(f)
+
+
+def level_row(lv):
+    m = lv["metrics"]
+    c = m.get("conservation", {})
+    return {"h_mm": 1e3 * lv["h"], "cells": "x".join(str(n) for n in lv["cells"]), "wall_s": lv["wall_s"],
+            "cell_updates_per_s": lv["cell_updates_per_s"],
+            "vr_m_s": num(m.get("residual_velocity_m_s")), "outcome": m.get("outcome", ""),
+            "settled": bool(m.get("residual_settled")), "drift_m_s": num(m.get("residual_drift_m_s")),
+            "plug_mass_g": num(m.get("plug_mass_g")), "plug_velocity_m_s": num(m.get("plug_velocity_m_s")),
+            "plug_separation_us": num(m.get("plug_separation_time_us")),
+            "kinetic_loss_pct": num(m.get("projectile_kinetic_loss_pct")), "dish_mm": num(m.get("plate_dish_mm")),
+            "mass_pct": num(c.get("mass_pct")), "energy_pct": num(c.get("energy_pct")),
+            "momentum_z_pct": num(c.get("momentum_z_pct"))}
+
+
+def fmt(v):
+    if isinstance(v, bool):
+        return "yes" if v else "no"
+    return "%.6g" % v if isinstance(v, float) else v
+
+
+def write_csv(path, rows, header=None):
+    with open(path, "w", newline="") as f:
+        if header:
+            f.write(header)
+        w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
+        w.writeheader()
+        for r in rows:
+            w.writerow({k: fmt(v) for k, v in r.items()})
+
+
+def sequence(run_dir, path, title):
+    """The bodies at up to six checkpoints of run_dir (read with h5py: the level sets, whose
+    zero contour is the body less its cracks, and the crack loops' markers)."""
+    try:
+        import h5py
+        import numpy as np
+    except ImportError:
+        return
+    files = sorted(glob.glob(os.path.join(run_dir, "[0-9]*.h5")))
+    if not files:
+        return
+    picks = [files[round(k * (len(files) - 1) / 5.0)] for k in range(6)] if len(files) > 6 else files
+    fig, axes = plt.subplots(1, len(picks), figsize=(2.4 * len(picks), 5), sharey=True)
+    axes = list(axes) if len(picks) > 1 else [axes]
+    for ax, name in zip(axes, picks):
+        with h5py.File(name, "r") as f:
+            g = f["grid"].attrs
+            lower, h, ghost = g["lower"], g["spacing"], int(np.ravel(g["ghost"])[0])
+            t = float(np.ravel(f.attrs["time"])[0]) if "time" in f.attrs else math.nan
+            for body, color in (("target", "tab:blue"), ("projectile", "tab:gray")):
+                key = "fields/levelset/" + body
+                if key not in f:
+                    continue
+                phi = f[key][:]
+                ny, nx = phi.shape
+                x = 1e3 * (lower[0] + (np.arange(nx) - ghost + 0.5) * h[0])
+                y = 1e3 * (lower[1] + (np.arange(ny) - ghost + 0.5) * h[1])
+                ax.contourf(x, y, phi, levels=[-1e30, 0.0], colors=[color], alpha=0.6)
+            for key in f["fronts"]:
+                if ".crack" in key:
+                    ax.plot(1e3 * f["fronts"][key]["x"][:], 1e3 * f["fronts"][key]["y"][:], "-", color="tab:red", lw=0.6)
+        ax.set_xlim(0, 30)
+        ax.set_ylim(0, 60)
+        ax.set_aspect("equal")
+        ax.set_title("%.0f us" % (1e6 * t), fontsize=9)
+        ax.set_xlabel("r (mm)")
+    axes[0].set_ylabel("z (mm)")
+    fig.suptitle(title, fontsize=9)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def table(out, paper_path, runs):
+    paper = read_paper(paper_path)
+    rows, histories, rows_in_order = [], [], []
+    for run in runs:
+        path = os.path.join(out, run, "post", "summary.json")
+        lv = load(path)["levels"][-1]
+        m = lv["metrics"]
+        vi = num(m.get("impact_velocity_m_s"))
+        exp, pap = paper.get(vi, (math.nan, math.nan))
+        r = level_row(lv)
+        row = {"vi_m_s": vi, "vr_experiment_m_s": exp, "vr_m_s": r["vr_m_s"], "vr_paper_m_s": pap,
+               "error_m_s": r["vr_m_s"] - exp, "error_pct": 100 * (r["vr_m_s"] - exp) / exp if exp else math.nan}
+        row.update({k: v for k, v in r.items() if k != "vr_m_s"})
+        rows.append(row)
+        rows_in_order.append(row)
+        hist = os.path.join(out, run, "post", "projectile_%dx%d.csv" % tuple(lv["cells"]))
+        if os.path.exists(hist):
+            with open(hist) as f:
+                h = [(float(a["t_s"]), float(a["projectile_velocity_m_s"])) for a in csv.DictReader(f)]
+            histories.append((vi, h))
+    rows.sort(key=lambda r: r["vi_m_s"])
+    speeds = [(r["vi_m_s"], run) for r, run in zip(rows_in_order, runs)]
+    if speeds:
+        v, run = max(speeds)
+        sequence(os.path.join(out, run), os.path.join(out, "sequence.png"), "%.0f m/s" % v)
+    write_csv(os.path.join(out, "table6.csv"), rows,
+              "# Table 6 of Wu et al. 2014 (residual velocity, m/s) against crater; error against the experiment\n")
+    vi = [r["vi_m_s"] for r in rows]
+    ours = recht_ipson(vi, [r["vr_m_s"] for r in rows])
+    ev = sorted(paper)
+    experiment = recht_ipson(ev, [paper[v][0] for v in ev])
+    errors = [abs(r["error_pct"]) for r in rows if math.isfinite(r["error_pct"]) and r["vr_experiment_m_s"] > 0]
+    summary = {"rows": rows, "fit": fit_json(ours), "experiment_fit": fit_json(experiment),
+               "mean_abs_error_pct": sum(errors) / len(errors) if errors else None,
+               "max_abs_error_pct": max(errors) if errors else None}
+    with open(os.path.join(out, "summary.json"), "w") as f:
+        json.dump(summary, f, indent=1, default=lambda v: None)
+    fig, ax = plt.subplots(figsize=(6, 4.5))
+    ax.plot(ev, [paper[v][0] for v in ev], "ks", label="experiment (Borvik et al.)")
+    ax.plot(ev, [paper[v][1] for v in ev], "^", color="gray", mfc="none", label="Wu et al. 2014")
+    ax.plot(vi, [r["vr_m_s"] for r in rows], "o", color="tab:red", label="crater")
+    vmax = max(vi + ev)
+    for fit, style, name in ((experiment, "k:", "experiment"), (ours, "r-", "crater")):
+        if fit:
+            xs, ys = fit_curve(fit, vmax)
+            ax.plot(xs, ys, style, lw=1, label="%s fit: vbl %.0f m/s" % (name, fit[2]))
+    ax.set_xlabel("impact velocity (m/s)")
+    ax.set_ylabel("residual velocity (m/s)")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "residual.png"), dpi=110)
+    plt.close(fig)
+    if histories:
+        fig, ax = plt.subplots(figsize=(6, 4.5))
+        for v, h in sorted(histories):
+            ax.plot([1e6 * t for t, _ in h], [u for _, u in h], lw=1, label="%.0f m/s" % v)
+        ax.set_xlabel("t (us)")
+        ax.set_ylabel("projectile velocity (m/s)")
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=7)
+        fig.tight_layout()
+        fig.savefig(os.path.join(out, "history.png"), dpi=110)
+        plt.close(fig)
+    print("plugging: %d speeds; table6.csv (vi, experiment, crater, paper, error %%):" % len(rows))
+    for r in rows:
+        print("  %5.0f  %6.1f  %6.1f  %6.1f  %+6.1f %%  %s" % (r["vi_m_s"], r["vr_experiment_m_s"], r["vr_m_s"],
+                                                               r["vr_paper_m_s"], r["error_pct"], r["outcome"]))
+    for name, fit in (("crater", ours), ("experiment", experiment)):
+        if fit:
+            print("  %s: Recht-Ipson a %.3f, p %.2f, ballistic limit %.1f m/s (rms %.1f m/s)" %
+                  (name, fit[0], fit[1], fit[2], fit[3]))
+
+
+def mesh(out, paper_path):
+    paper = read_paper(paper_path)
+    levels = load(os.path.join(out, "summary.json"))["levels"]
+    if not levels:
+        sys.exit("plugging.py: no level in %s/summary.json" % out)
+    rows = [level_row(lv) for lv in levels]
+    vi = num(levels[0]["metrics"].get("impact_velocity_m_s"))
+    exp = paper.get(vi, (math.nan, math.nan))[0]
+    write_csv(os.path.join(out, "mesh.csv"), rows,
+              "# make plugging-mesh at %.0f m/s; the experiment's residual velocity: %.1f m/s\n" % (vi, exp))
+    fig, axes = plt.subplots(1, 2, figsize=(10, 4))
+    for ax, key in zip(axes, ("h_mm", "wall_s")):
+        xs = [r[key] for r in rows]
+        ax.plot(xs, [r["vr_m_s"] for r in rows], "o-", color="tab:red", label="residual velocity (m/s)")
+        ax.plot(xs, [r["plug_velocity_m_s"] for r in rows], "s-", color="tab:blue", label="plug velocity (m/s)")
+        ax.plot(xs, [10 * r["plug_mass_g"] for r in rows], "d-", color="tab:green", label="plug mass x 10 (g)")
+        if math.isfinite(exp):
+            ax.axhline(exp, ls=":", color="k", lw=1, label="experiment vr")
+        ax.grid(alpha=0.3)
+    axes[0].set_xlabel("cell size (mm)")
+    axes[0].invert_xaxis()
+    axes[1].set_xlabel("wall time (s)")
+    axes[1].set_xscale("log")
+    axes[1].legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "mesh.png"), dpi=110)
+    plt.close(fig)
+    finest = min(zip([r["h_mm"] for r in rows], [os.path.dirname(lv["checkpoint"]) for lv in levels]))[1]
+    sequence(finest, os.path.join(out, "sequence.png"), "%.0f m/s, h = %.4g mm" % (vi, rows[-1]["h_mm"]))
+    print("plugging-mesh at %.0f m/s (experiment %.1f m/s): h, vr, plug g, plug m/s, wall s" % (vi, exp))
+    for r in rows:
+        print("  %.4g mm  %6.1f  %5.2f  %6.1f  %7.1f" % (r["h_mm"], r["vr_m_s"], r["plug_mass_g"],
+                                                        r["plug_velocity_m_s"], r["wall_s"]))
+
+
+def main():
+    if len(sys.argv) >= 5 and sys.argv[1] == "table":
+        table(sys.argv[2], sys.argv[3], sys.argv[4:])
+    elif len(sys.argv) == 4 and sys.argv[1] == "mesh":
+        mesh(sys.argv[2], sys.argv[3])
+    else:
+        sys.exit(__doc__.split("\n\n")[1].split("table:")[0].strip())
+
+
+if __name__ == "__main__":
+    main()

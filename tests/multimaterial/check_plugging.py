@@ -1,0 +1,78 @@
+#!/usr/bin/python3
+"""Checks make plugging's coarse level (h = 0.5 mm, 298 m/s, 200 us; tests/multimaterial/
+plugging_coarse.sh).
+
+usage: check_plugging.py OUT
+Bounds from the levels measured with correction = "budget_momentum" (pipelines/plugging/
+README.md): residual velocity 149.8 / 178.5 m/s at h = 0.5 / 0.25 mm, plug 16.28 / 16.82 g
+at 172.6 / 180.0 m/s; each grows with resolution, the residual velocity by 28.7 m/s from
+0.5 to 0.25 mm, so the coarse value must lie between its measured value less one such step
+and the finer level's (the plug's mass likewise, by 0.54 g). The test writes checkpoints
+every 20 us instead of 10 (output times clip steps): 153.3 m/s and 15.89 g. The plug separates by 100 us
+at 0.5 mm (110 us at 0.25 mm: the output interval bounds it), the projectile's velocity
+has settled (drift 0.04 m/s over the last 20 us). Conservation at this level: mass +0.013 %
+at the end (largest 0.018 %), energy +0.057 %, axial momentum 7e-12 %; the issue's
+criterion is 0.1 % of mass.
+"""
+import csv
+import json
+import math
+import os
+import sys
+
+BOUNDS = {
+    "residual_velocity_m_s": (149.8 - 28.7, 178.5),
+    "plug_mass_g": (16.28 - 0.54, 16.82),
+}
+
+
+def main():
+    out = sys.argv[1]
+    with open(os.path.join(out, "v298", "post", "summary.json")) as f:
+        lv = json.load(f)["levels"][-1]
+    m = lv["metrics"]
+    fails = []
+    if m.get("outcome") != "perforated":
+        fails.append("outcome %s, not perforated" % m.get("outcome"))
+    if not m.get("residual_settled"):
+        fails.append("the residual velocity has not settled (drift %s m/s)" % m.get("residual_drift_m_s"))
+    if m.get("projectile_left_grid"):
+        fails.append("the projectile left the grid before the end")
+    if not (isinstance(m.get("plug_separation_time_us"), (int, float)) and m["plug_separation_time_us"] <= 120):
+        fails.append("plug separated at %s us, not by 120 us" % m.get("plug_separation_time_us"))
+    for k, (lo, hi) in BOUNDS.items():
+        v = m.get(k)
+        if not isinstance(v, (int, float)) or not (lo <= v <= hi):
+            fails.append("%s = %s outside [%.3f, %.3f]" % (k, v, lo, hi))
+    c = m["conservation"]
+    if not abs(c["mass_pct"]) <= 0.1:
+        fails.append("mass error %.3g %% above 0.1 %%" % c["mass_pct"])
+    if not c["mass_pct_max_abs"] <= 0.1:
+        fails.append("mass error along the way %.3g %% above 0.1 %%" % c["mass_pct_max_abs"])
+    if not abs(c["energy_pct"]) <= 0.5:
+        fails.append("energy error %.3g %% above 0.5 %%" % c["energy_pct"])
+    if not abs(c["momentum_z_pct"]) <= 1e-6:
+        fails.append("axial momentum error %.3g %% above 1e-6 %%" % c["momentum_z_pct"])
+    with open(os.path.join(out, "table6.csv")) as f:
+        rows = list(csv.DictReader(line for line in f if not line.startswith("#")))
+    if len(rows) != 1 or float(rows[0]["vi_m_s"]) != 298.0:
+        fails.append("table6.csv has rows %s" % [r.get("vi_m_s") for r in rows])
+    elif not math.isclose(float(rows[0]["vr_m_s"]), m["residual_velocity_m_s"], rel_tol=1e-5):
+        fails.append("table6.csv's vr (%s) is not the residual velocity (%g)" % (rows[0]["vr_m_s"],
+                                                                                 m["residual_velocity_m_s"]))
+    elif float(rows[0]["vr_experiment_m_s"]) != 241.4:
+        fails.append("table6.csv's experiment at 298 m/s is %s, not 241.4" % rows[0]["vr_experiment_m_s"])
+    for p in ("residual.png", "history.png", "sequence.png", "summary.json", "v298/post/projectile_80x238.csv"):
+        if not os.path.exists(os.path.join(out, p)):
+            fails.append("no " + p)
+    print("plugging coarse: vr %.1f m/s (settled, drift %.2g), plug %.2f g at %.1f m/s, separated by %.0f us; "
+          "mass %.2g %% (largest %.2g %%), energy %.2g %%" % (
+              m["residual_velocity_m_s"], m["residual_drift_m_s"], m["plug_mass_g"], m["plug_velocity_m_s"],
+              m["plug_separation_time_us"], c["mass_pct"], c["mass_pct_max_abs"], c["energy_pct"]))
+    if fails:
+        print("FAIL: " + "; ".join(fails))
+        sys.exit(1)
+
+
+if __name__ == "__main__":
+    main()
