@@ -9,9 +9,13 @@
 # make plugging-mesh: the 298 m/s case at PLUGGING_MESH_LEVELS cell sizes, the residual
 # velocity and the plug against cell size and wall time (mesh.csv, mesh.png).
 # Variables:
-#   PLUGGING_SPEEDS (m/s: 156 161 165 173 182 190 250 298), PLUGGING_CELL_MM (0.25),
+#   PLUGGING_SPEEDS (m/s: 156 161 165 173 182 190 250 298), PLUGGING_CELL_MM (0.1, the
+#   paper's mesh: about 0.8 h per speed on one core at 298 m/s, 1.5 h at 156 m/s, and 6-9 GB
+#   of checkpoints each; SET='--set output.every="20 us"' halves the disk),
 #   PLUGGING_MESH_LEVELS (mm: 0.5 0.333 0.25 0.167), PLUGGING_MESH_SPEED (m/s, 298),
-#   PLUGGING_TARGET_MM (plate thickness, 8; at most 30), PLUGGING_DIR (runs/plugging),
+#   PLUGGING_TARGET_MM (plate thickness, 8; at most 30), PLUGGING_RADIUS_MM (the plate's and
+#   the grid's outer radius, clamped there, 40; pipelines/plugging/README.md), PLUGGING_DIR
+#   (runs/plugging),
 #   SET (crater-pre overrides after the pipeline's own).
 # The speeds are independent runs: make -j N plugging runs N of them at once (each on
 # OMP_NUM_THREADS threads). Writes $(PLUGGING_DIR)/{table6.csv,summary.json,residual.png,
@@ -19,10 +23,11 @@
 # output in v<speed>/post/); make plugging-mesh writes $(PLUGGING_DIR)/mesh/.
 PLUGGING_SCENE := pipelines/plugging/plugging.toml
 PLUGGING_SPEEDS ?= 156 161 165 173 182 190 250 298
-PLUGGING_CELL_MM ?= 0.25
+PLUGGING_CELL_MM ?= 0.1
 PLUGGING_MESH_LEVELS ?= 0.5 0.333 0.25 0.167
 PLUGGING_MESH_SPEED ?= 298
 PLUGGING_TARGET_MM ?= 8
+PLUGGING_RADIUS_MM ?= 40
 PLUGGING_DIR ?= $(RUNS)/plugging
 PLUGGING_MESH_DIR := $(PLUGGING_DIR)/mesh
 
@@ -30,18 +35,19 @@ PLUGGING_MESH_DIR := $(PLUGGING_DIR)/mesh
 plugging: $(PLUGGING_DIR)/table6.csv
 plugging-mesh: $(PLUGGING_MESH_DIR)/mesh.csv
 
-# The cell size, thickness and SET of the speed runs, and the speed, thickness and SET of
-# the mesh runs: rewritten only when one of them changes, so that a change redoes the runs.
+# The cell size, thickness, radius and SET of the speed runs, and the speed, thickness,
+# radius and SET of the mesh runs: rewritten only when one of them changes, so that a
+# change redoes the runs.
 $(PLUGGING_DIR)/params.txt: FORCE
-	@mkdir -p $(@D); printf '%s\n' '$(PLUGGING_CELL_MM) $(PLUGGING_TARGET_MM) $(subst ','\'',$(SET))' | cmp -s - $@ || \
-	  printf '%s\n' '$(PLUGGING_CELL_MM) $(PLUGGING_TARGET_MM) $(subst ','\'',$(SET))' > $@
+	@mkdir -p $(@D); printf '%s\n' '$(PLUGGING_CELL_MM) $(PLUGGING_TARGET_MM) $(PLUGGING_RADIUS_MM) $(subst ','\'',$(SET))' | cmp -s - $@ || \
+	  printf '%s\n' '$(PLUGGING_CELL_MM) $(PLUGGING_TARGET_MM) $(PLUGGING_RADIUS_MM) $(subst ','\'',$(SET))' > $@
 $(PLUGGING_MESH_DIR)/params.txt: FORCE
-	@mkdir -p $(@D); printf '%s\n' '$(PLUGGING_MESH_SPEED) $(PLUGGING_TARGET_MM) $(subst ','\'',$(SET))' | cmp -s - $@ || \
-	  printf '%s\n' '$(PLUGGING_MESH_SPEED) $(PLUGGING_TARGET_MM) $(subst ','\'',$(SET))' > $@
+	@mkdir -p $(@D); printf '%s\n' '$(PLUGGING_MESH_SPEED) $(PLUGGING_TARGET_MM) $(PLUGGING_RADIUS_MM) $(subst ','\'',$(SET))' | cmp -s - $@ || \
+	  printf '%s\n' '$(PLUGGING_MESH_SPEED) $(PLUGGING_TARGET_MM) $(PLUGGING_RADIUS_MM) $(subst ','\'',$(SET))' > $@
 
 # Stage 1: a speed's initial checkpoint (v<speed in m/s>).
 $(PLUGGING_DIR)/v%/0000.h5: $(PLUGGING_SCENE) pipelines/plugging/pre.sh $(PLUGGING_DIR)/params.txt
-	@bash pipelines/plugging/pre.sh $(BIN) $(@D) $(PLUGGING_CELL_MM) $* $(PLUGGING_TARGET_MM) $(SET)
+	@RADIUS_MM=$(PLUGGING_RADIUS_MM) bash pipelines/plugging/pre.sh $(BIN) $(@D) $(PLUGGING_CELL_MM) $* $(PLUGGING_TARGET_MM) $(SET)
 
 # Stage 2: the run, restarted from its last checkpoint if interrupted.
 $(PLUGGING_DIR)/v%/done: $(PLUGGING_DIR)/v%/0000.h5
@@ -60,7 +66,7 @@ $(PLUGGING_DIR)/table6.csv: $(foreach v,$(PLUGGING_SPEEDS),$(PLUGGING_DIR)/v$(v)
 
 # The mesh study: the same stages per cell size (h<size in mm>) at one speed.
 $(PLUGGING_MESH_DIR)/h%/0000.h5: $(PLUGGING_SCENE) pipelines/plugging/pre.sh $(PLUGGING_MESH_DIR)/params.txt
-	@bash pipelines/plugging/pre.sh $(BIN) $(@D) $* $(PLUGGING_MESH_SPEED) $(PLUGGING_TARGET_MM) $(SET)
+	@RADIUS_MM=$(PLUGGING_RADIUS_MM) bash pipelines/plugging/pre.sh $(BIN) $(@D) $* $(PLUGGING_MESH_SPEED) $(PLUGGING_TARGET_MM) $(SET)
 $(PLUGGING_MESH_DIR)/h%/done: $(PLUGGING_MESH_DIR)/h%/0000.h5
 	@last=$$(ls $(@D)/[0-9]*.h5 | sort | tail -n 1); \
 	  $(BIN)/crater-solve $$last -q && touch $@

@@ -50,7 +50,7 @@ def read_paper(path):
 def recht_ipson(vi, vr):
     """Least-squares fit of vr = a (vi^p - vbl^p)^(1/p) (0 below vbl) to (vi, vr): a grid
     over p (1.5 to 4) and vbl (0 up to the lowest speed that perforated), a in closed form.
-    Returns (a, p, vbl, rms) or None without two perforating points."""
+    Returns (a, p, vbl, rms, number of perforating points) or None without two of them."""
     pts = [(x, y) for x, y in zip(vi, vr) if math.isfinite(x) and math.isfinite(y)]
     perforating = [x for x, y in pts if y > 0]
     if len(perforating) < 2:
@@ -71,17 +71,20 @@ def recht_ipson(vi, vr):
             if best is None or rss < best[3]:
                 best = (a, p, vbl, rss)
     a, p, vbl, rss = best
-    return a, p, vbl, math.sqrt(rss / len(pts))
+    return a, p, vbl, math.sqrt(rss / len(pts)), len(perforating)
 
 
 def fit_json(fit):
     if fit is None:
         return None
-    return {"ballistic_limit_m_s": fit[2], "recht_ipson_a": fit[0], "recht_ipson_p": fit[1], "rms_m_s": fit[3]}
+    # Three parameters: with fewer than four perforating points the fit passes through them
+    # whatever the law, and only bounds the ballistic limit.
+    return {"ballistic_limit_m_s": fit[2], "recht_ipson_a": fit[0], "recht_ipson_p": fit[1], "rms_m_s": fit[3],
+            "perforating_points": fit[4], "determined": fit[4] >= 4}
 
 
 def fit_curve(fit, vmax):
-    a, p, vbl, _ = fit
+    a, p, vbl = fit[:3]
     xs = [vbl + (vmax - vbl) * k / 200.0 for k in range(201)]
     return xs, [a * (x ** p - vbl ** p) ** (1.0 / p) if x > vbl else 0.0 for x in xs]
 
@@ -234,8 +237,8 @@ def table(out, paper_path, runs):
                                                                r["vr_paper_m_s"], r["error_pct"], r["outcome"]))
     for name, fit in (("crater", ours), ("experiment", experiment)):
         if fit:
-            print("  %s: Recht-Ipson a %.3f, p %.2f, ballistic limit %.1f m/s (rms %.1f m/s)" %
-                  (name, fit[0], fit[1], fit[2], fit[3]))
+            print("  %s: Recht-Ipson a %.3f, p %.2f, ballistic limit %.1f m/s (rms %.1f m/s, %d perforating points%s)" %
+                  (name, fit[0], fit[1], fit[2], fit[3], fit[4], "" if fit[4] >= 4 else ": underdetermined"))
 
 
 def mesh(out, paper_path):

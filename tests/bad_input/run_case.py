@@ -9,8 +9,9 @@ A case is a file whose leading '#' lines are headers ("# name: value"):
   CASE.toml  a broken scene, given to `crater-pre CASE.toml -o OUT`
   CASE.ckpt  '# mutate: KIND ARGS...': a copy of the good checkpoint broken that way,
              given to `crater-solve RUN/0000.h5 --steps 2`
-  CASE.args  '# program: crater-pre|crater-solve' and '# args: ...' (shell words;
-             {ckpt} = a copy of the good checkpoint, {scene} = the good scene, {out} =
+  CASE.args  '# program: crater-pre|crater-solve|crater-post' and '# args: ...' (shell
+             words; {ckpt} = a copy of the good checkpoint, {run} = the folder that holds
+             it, {scene} = the good scene, {out} =
              an empty output folder, {mm_scene} and {hydro_scene} = the good
              multimaterial and hydro scenes, good_multimaterial.toml, good_hydro.toml)
 Headers common to all kinds:
@@ -213,6 +214,7 @@ def main():
     good_dir = os.path.join(a.work, "good")
     good_ckpt = os.path.join(good_dir, "0000.h5")
     pre, solve = os.path.join(a.bin, "crater-pre"), os.path.join(a.bin, "crater-solve")
+    post = os.path.join(a.bin, "crater-post")
 
     if a.check_good:  # the scenes the other cases break must be valid as they are
         for scene in a.check_good:
@@ -281,13 +283,13 @@ def main():
             with open(out, "w") as f:
                 f.write("a file, not a folder\n")
         here = os.path.dirname(os.path.abspath(__file__))
-        sub = {"{ckpt}": ckpt, "{scene}": scene, "{out}": out,
+        sub = {"{ckpt}": ckpt, "{run}": run_dir, "{scene}": scene, "{out}": out,
                "{mm_scene}": os.path.join(here, "good_multimaterial.toml"),
                "{hydro_scene}": os.path.join(here, "good_hydro.toml")}
         words = shlex.split(h["args"][0]) if h.get("args") else []
         words = [sub.get(w, w) for w in words]
         names = [sub.get(n, n) for n in names]
-        prog = pre if h["program"][0] == "crater-pre" else solve
+        prog = {"crater-pre": pre, "crater-solve": solve, "crater-post": post}[h["program"][0]]
         before_run, before_out = checkpoints(run_dir), checkpoints(out)
         t0 = time.monotonic()
         rc, _, err = run([prog] + words)
