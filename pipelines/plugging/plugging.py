@@ -20,7 +20,8 @@ mesh: reads DIR/summary.json (the levels of one speed); writes DIR/mesh.csv (per
 cell size, cells, wall time, cell updates/s, residual velocity, plug, kinetic-energy loss,
 dish, conservation errors) and DIR/mesh.png (the residual velocity and the plug against
 cell size and wall time, the experiment's residual velocity where table 6 has the speed) and
-DIR/sequence.png at the finest level.
+DIR/sequence.png and DIR/cracks.png (the shear band's cracks where the plug separates) at
+the finest level.
 """
 import csv
 import glob
@@ -89,6 +90,16 @@ def fit_curve(fit, vmax):
     return xs, [a * (x ** p - vbl ** p) ** (1.0 / p) if x > vbl else 0.0 for x in xs]
 
 
+def save(fig, ax, xlabel, ylabel, legend_size, path):
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=legend_size)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
 def load(path):
     with open(path) as f:
         return json.load(f)
@@ -124,47 +135,79 @@ def write_csv(path, rows, header=None):
             w.writerow({k: fmt(v) for k, v in r.items()})
 
 
-def sequence(run_dir, path, title):
-    """The bodies at up to six checkpoints of run_dir (read with h5py: the level sets, whose
-    zero contour is the body less its cracks, and the crack loops' markers)."""
+def draw_bodies(ax, name, xlim, ylim, np, h5py):
+    """The bodies of checkpoint `name` on ax (the level sets, whose zero contour is the body
+    less its cracks, and the crack loops' markers); returns its time (s)."""
+    with h5py.File(name, "r") as f:
+        g = f["grid"].attrs
+        lower, h, ghost = g["lower"], g["spacing"], int(np.ravel(g["ghost"])[0])
+        t = float(np.ravel(f.attrs["time"])[0]) if "time" in f.attrs else math.nan
+        for body, color in (("target", "tab:blue"), ("projectile", "tab:gray")):
+            key = "fields/levelset/" + body
+            if key not in f:
+                continue
+            phi = f[key][:]
+            ny, nx = phi.shape
+            x = 1e3 * (lower[0] + (np.arange(nx) - ghost + 0.5) * h[0])
+            y = 1e3 * (lower[1] + (np.arange(ny) - ghost + 0.5) * h[1])
+            ax.contourf(x, y, phi, levels=[-1e30, 0.0], colors=[color], alpha=0.6)
+        for key in f["fronts"]:
+            if ".crack" in key:
+                ax.plot(1e3 * f["fronts"][key]["x"][:], 1e3 * f["fronts"][key]["y"][:], "-", color="tab:red", lw=0.6)
+    ax.set_xlim(*xlim)
+    ax.set_ylim(*ylim)
+    ax.set_aspect("equal")
+    ax.set_xlabel("r (mm)")
+    return t
+
+
+def h5_modules():
     try:
         import h5py
         import numpy as np
     except ImportError:
-        return
+        return None
+    return np, h5py
+
+
+def sequence(run_dir, path, title):
+    """The bodies at up to six checkpoints of run_dir, evenly spread over the run."""
+    mods = h5_modules()
     files = sorted(glob.glob(os.path.join(run_dir, "[0-9]*.h5")))
-    if not files:
+    if not mods or not files:
         return
     picks = [files[round(k * (len(files) - 1) / 5.0)] for k in range(6)] if len(files) > 6 else files
     fig, axes = plt.subplots(1, len(picks), figsize=(2.4 * len(picks), 5), sharey=True)
     axes = list(axes) if len(picks) > 1 else [axes]
     for ax, name in zip(axes, picks):
-        with h5py.File(name, "r") as f:
-            g = f["grid"].attrs
-            lower, h, ghost = g["lower"], g["spacing"], int(np.ravel(g["ghost"])[0])
-            t = float(np.ravel(f.attrs["time"])[0]) if "time" in f.attrs else math.nan
-            for body, color in (("target", "tab:blue"), ("projectile", "tab:gray")):
-                key = "fields/levelset/" + body
-                if key not in f:
-                    continue
-                phi = f[key][:]
-                ny, nx = phi.shape
-                x = 1e3 * (lower[0] + (np.arange(nx) - ghost + 0.5) * h[0])
-                y = 1e3 * (lower[1] + (np.arange(ny) - ghost + 0.5) * h[1])
-                ax.contourf(x, y, phi, levels=[-1e30, 0.0], colors=[color], alpha=0.6)
-            for key in f["fronts"]:
-                if ".crack" in key:
-                    ax.plot(1e3 * f["fronts"][key]["x"][:], 1e3 * f["fronts"][key]["y"][:], "-", color="tab:red", lw=0.6)
-        ax.set_xlim(0, 30)
-        ax.set_ylim(0, 60)
-        ax.set_aspect("equal")
+        t = draw_bodies(ax, name, (0, 30), (0, 60), *mods)
         ax.set_title("%.0f us" % (1e6 * t), fontsize=9)
-        ax.set_xlabel("r (mm)")
     axes[0].set_ylabel("z (mm)")
     fig.suptitle(title, fontsize=9)
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)
+
+
+def crack_path(run_dir, t_us, path, title):
+    """The shear band's cracks at the checkpoint of time t_us (the plug's separation), close
+    up around the projectile's edge."""
+    mods = h5_modules()
+    if not mods or not math.isfinite(t_us):
+        return
+    np, h5py = mods
+    for name in sorted(glob.glob(os.path.join(run_dir, "[0-9]*.h5"))):
+        with h5py.File(name, "r") as f:
+            t = float(np.ravel(f.attrs["time"])[0]) if "time" in f.attrs else math.nan
+        if abs(1e6 * t - t_us) < 1e-6 * max(1.0, t_us):
+            fig, ax = plt.subplots(figsize=(5, 6))
+            draw_bodies(ax, name, (4, 20), (0, 40), np, h5py)
+            ax.set_ylabel("z (mm)")
+            ax.set_title("%s: cracks at %.0f us" % (title, t_us), fontsize=9)
+            fig.tight_layout()
+            fig.savefig(path, dpi=130)
+            plt.close(fig)
+            return
 
 
 def table(out, paper_path, runs):
@@ -213,24 +256,12 @@ def table(out, paper_path, runs):
         if fit:
             xs, ys = fit_curve(fit, vmax)
             ax.plot(xs, ys, style, lw=1, label="%s fit: vbl %.0f m/s" % (name, fit[2]))
-    ax.set_xlabel("impact velocity (m/s)")
-    ax.set_ylabel("residual velocity (m/s)")
-    ax.grid(alpha=0.3)
-    ax.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(os.path.join(out, "residual.png"), dpi=110)
-    plt.close(fig)
+    save(fig, ax, "impact velocity (m/s)", "residual velocity (m/s)", 8, os.path.join(out, "residual.png"))
     if histories:
         fig, ax = plt.subplots(figsize=(6, 4.5))
         for v, h in sorted(histories):
             ax.plot([1e6 * t for t, _ in h], [u for _, u in h], lw=1, label="%.0f m/s" % v)
-        ax.set_xlabel("t (us)")
-        ax.set_ylabel("projectile velocity (m/s)")
-        ax.grid(alpha=0.3)
-        ax.legend(fontsize=7)
-        fig.tight_layout()
-        fig.savefig(os.path.join(out, "history.png"), dpi=110)
-        plt.close(fig)
+        save(fig, ax, "t (us)", "projectile velocity (m/s)", 7, os.path.join(out, "history.png"))
     print("plugging: %d speeds; table6.csv (vi, experiment, crater, paper, error %%):" % len(rows))
     for r in rows:
         print("  %5.0f  %6.1f  %6.1f  %6.1f  %+6.1f %%  %s" % (r["vi_m_s"], r["vr_experiment_m_s"], r["vr_m_s"],
@@ -268,8 +299,11 @@ def mesh(out, paper_path):
     fig.tight_layout()
     fig.savefig(os.path.join(out, "mesh.png"), dpi=110)
     plt.close(fig)
-    finest = min(zip([r["h_mm"] for r in rows], [os.path.dirname(lv["checkpoint"]) for lv in levels]))[1]
-    sequence(finest, os.path.join(out, "sequence.png"), "%.0f m/s, h = %.4g mm" % (vi, rows[-1]["h_mm"]))
+    h_fine, finest, t_sep = min(zip([r["h_mm"] for r in rows], [os.path.dirname(lv["checkpoint"]) for lv in levels],
+                                    [r["plug_separation_us"] for r in rows]))
+    label = "%.0f m/s, h = %.4g mm" % (vi, h_fine)
+    sequence(finest, os.path.join(out, "sequence.png"), label)
+    crack_path(finest, t_sep, os.path.join(out, "cracks.png"), label)
     print("plugging-mesh at %.0f m/s (experiment %.1f m/s): h, vr, plug g, plug m/s, wall s" % (vi, exp))
     for r in rows:
         print("  %.4g mm  %6.1f  %5.2f  %6.1f  %7.1f" % (r["h_mm"], r["vr_m_s"], r["plug_mass_g"],
