@@ -20,6 +20,8 @@ import math
 import os
 import sys
 
+from bounds import check_bounds, check_conservation
+
 BOUNDS = {
     "residual_velocity_m_s": (149.8 - 28.7, 178.5),
     "plug_mass_g": (16.28 - 0.54, 16.82),
@@ -40,19 +42,9 @@ def main():
         fails.append("the projectile left the grid before the end")
     if not (isinstance(m.get("plug_separation_time_us"), (int, float)) and m["plug_separation_time_us"] <= 120):
         fails.append("plug separated at %s us, not by 120 us" % m.get("plug_separation_time_us"))
-    for k, (lo, hi) in BOUNDS.items():
-        v = m.get(k)
-        if not isinstance(v, (int, float)) or not (lo <= v <= hi):
-            fails.append("%s = %s outside [%.3f, %.3f]" % (k, v, lo, hi))
+    check_bounds(m, BOUNDS, fails)
     c = m["conservation"]
-    if not abs(c["mass_pct"]) <= 0.1:
-        fails.append("mass error %.3g %% above 0.1 %%" % c["mass_pct"])
-    if not c["mass_pct_max_abs"] <= 0.1:
-        fails.append("mass error along the way %.3g %% above 0.1 %%" % c["mass_pct_max_abs"])
-    if not abs(c["energy_pct"]) <= 0.5:
-        fails.append("energy error %.3g %% above 0.5 %%" % c["energy_pct"])
-    if not abs(c["momentum_z_pct"]) <= 1e-6:
-        fails.append("axial momentum error %.3g %% above 1e-6 %%" % c["momentum_z_pct"])
+    check_conservation(c, {"mass_pct": 0.1, "mass_pct_max_abs": 0.1, "energy_pct": 0.5, "momentum_z_pct": 1e-6}, fails)
     with open(os.path.join(out, "table6.csv")) as f:
         rows = list(csv.DictReader(line for line in f if not line.startswith("#")))
     if len(rows) != 1 or float(rows[0]["vi_m_s"]) != 298.0:

@@ -18,6 +18,8 @@ import math
 import os
 import sys
 
+from bounds import check_bounds, check_conservation
+
 BOUNDS = {
     "crater_depth_mm": (5.109 - 0.68, 6.110),
     "crater_radius_mm": (3.663 - 0.72, 4.786),
@@ -34,23 +36,10 @@ def main():
     m = lv["metrics"]
     if abs(m["end_time_s"] - 15e-6) > 1e-12:
         fails.append("the run ended at %g s, not 15 us" % m["end_time_s"])
-    for k, (lo, hi) in BOUNDS.items():
-        v = m.get(k)
-        if not isinstance(v, (int, float)) or not (lo <= v <= hi):
-            fails.append("%s = %s outside [%.3f, %.3f]" % (k, v, lo, hi))
+    check_bounds(m, BOUNDS, fails)
     c = m["conservation"]
-    if not abs(c["mass_pct"]) <= 0.1:
-        fails.append("mass error %.3g %% above 0.1 %%" % c["mass_pct"])
-    if not c["mass_pct_max_abs"] <= 0.5:
-        fails.append("mass error along the way %.3g %% above 0.5 %%" % c["mass_pct_max_abs"])
-    if not abs(c["energy_pct"]) <= 0.1:
-        fails.append("energy error %.3g %% above 0.1 %%" % c["energy_pct"])
-    if not c["energy_pct_max_abs"] <= 5.0:
-        fails.append("energy error along the way %.3g %% above 5 %%" % c["energy_pct_max_abs"])
-    if not abs(c["momentum_z_pct"]) <= 1e-6:
-        fails.append("axial momentum error %.3g %% above 1e-6 %%" % c["momentum_z_pct"])
-    if not c["momentum_z_pct_max_abs"] <= 1.0:
-        fails.append("axial momentum error along the way %.3g %% above 1 %%" % c["momentum_z_pct_max_abs"])
+    check_conservation(c, {"mass_pct": 0.1, "mass_pct_max_abs": 0.5, "energy_pct": 0.1, "energy_pct_max_abs": 5.0,
+                           "momentum_z_pct": 1e-6, "momentum_z_pct_max_abs": 1.0}, fails)
     with open(os.path.join(post, "table4.csv")) as f:
         rows = list(csv.DictReader(line for line in f if not line.startswith("#")))
     if [r["feature"] for r in rows] != list("abcdef"):
