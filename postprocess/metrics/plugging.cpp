@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <deque>
 #include <limits>
 
 #include "core/errors.hpp"
@@ -119,18 +120,52 @@ MetricList plugging_metrics(const RunFolder& run, const BudgetSeries& b, const s
     last = std::move(p);
   }
 
+  // The residual velocity of a perforation: the velocity at the end of the 20 us window
+  // after the plug's separation over which the projectile's velocity varies least (its
+  // largest less its smallest value), the plateau of the free projectile. The end velocity
+  // alone is not it: later the rest of the plug and the band's shards meet the open side (at
+  // 0.1 mm and 298 m/s what is left of the plug in the grid is pulled out at up to 485 m/s,
+  // and the projectile slows from its 219.0 m/s plateau of 64-150 us to 217.8 m/s by
+  // 170 us); the first window that drifts by less than 1 % of vi is not it either (at 0.5 mm
+  // it ends at 137 us at 151.4 m/s while the projectile still slows to 149.8 m/s).
+  double v_res = v_end, t_res = t_end, range_res = kNaN;
+  bool settled_res = settled;
+  if (perforated) {
+    std::size_t k0 = 0;
+    while (k0 <= kend && time(k0) < t_sep) ++k0;
+    // Sliding window [k, kw2] (kw2 the first step kSettleWindow after k), its largest and
+    // smallest velocity by monotone deques of step indices.
+    std::deque<std::size_t> hi, lo;
+    std::size_t kw2 = k0;
+    for (std::size_t k = k0; k <= kend; ++k) {
+      while (kw2 <= kend && time(kw2) < time(k) + kSettleWindow) {
+        while (!hi.empty() && velocity(hi.back()) <= velocity(kw2)) hi.pop_back();
+        while (!lo.empty() && velocity(lo.back()) >= velocity(kw2)) lo.pop_back();
+        hi.push_back(kw2), lo.push_back(kw2), ++kw2;
+      }
+      if (kw2 > kend) break;  // the window [k, kw2] must end within the measured time
+      while (hi.front() < k) hi.pop_front();
+      while (lo.front() < k) lo.pop_front();
+      const double range = std::max(velocity(hi.front()), velocity(kw2)) - std::min(velocity(lo.front()), velocity(kw2));
+      if (!(range >= range_res)) range_res = range, v_res = velocity(kw2), t_res = time(kw2);
+    }
+    settled_res = range_res <= kSettleShare * vi;
+  }
+
   std::string outcome = "perforated";
   if (!perforated) outcome = v_end < -kSettleShare * vi ? "rebound" : v_end <= kSettleShare * vi ? "arrested" : "penetrating";
   MetricList m;
   m.add("impact_velocity_m_s", vi);
   m.add_flag("perforated", perforated);
   m.add_word("outcome", outcome);
-  m.add("residual_velocity_m_s", perforated ? v_end : 0.0);
+  m.add("residual_velocity_m_s", perforated ? v_res : 0.0);
+  m.add("residual_time_us", 1e6 * t_res);
+  m.add_flag("residual_settled", settled_res);
+  m.add("residual_range_m_s", range_res);
   m.add("projectile_end_velocity_m_s", v_end);
+  m.add("projectile_end_drift_m_s", drift);
   m.add("measured_end_time_us", 1e6 * t_end);
   m.add_flag("projectile_left_grid", left_grid);
-  m.add_flag("residual_settled", settled);
-  m.add("residual_drift_m_s", drift);
   m.add("plug_separation_time_us", 1e6 * t_sep);
   m.add("plug_time_us", have_plug_whole ? 1e6 * last_plug.t : kNaN);
   m.add("plug_mass_g", have_plug_whole ? 1e3 * last_plug.plug.mass_kg : kNaN);

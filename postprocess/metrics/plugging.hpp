@@ -11,14 +11,19 @@
 //     the other pieces are debris. The plate is perforated once a plug has separated: the
 //     first checkpoint with one bounds the separation time from above (to the output
 //     interval);
-//   * the residual velocity: the projectile's velocity at the end of the measured time,
-//     which is the run's end or the step before the projectile first loses 1e-4 of its mass
-//     through an open side (what is left in the grid is then no longer the whole
-//     projectile). It has settled when it moved by at most 1 % of the impact speed over the
-//     20 us before (plugging_settled); the drift is reported either way. Without a plug the
+//   * the projectile's end velocity: its velocity at the end of the measured time, which is
+//     the run's end or the step before the projectile first loses 1e-4 of its mass through
+//     an open side (what is left in the grid is then no longer the whole projectile), with
+//     its drift over the 20 us before;
+//   * the residual velocity of a perforation: the velocity at the end of the 20 us window
+//     after the plug's separation (its first checkpoint) over which the velocity varies
+//     least (residual_range_m_s: its largest less its smallest value), the plateau of the
+//     free projectile before what is left of the plug and the band's shards reach the open
+//     side; settled when that range is at most 1 % of the impact speed. Without a plug the
 //     residual velocity is 0 and the outcome says what the projectile did: "arrested" (its
 //     end velocity within 1 % of the impact speed of zero), "rebound" (moving back), or
-//     "penetrating" (still moving in: the run was too short to tell);
+//     "penetrating" (still moving in: the run was too short to tell), settled or not by the
+//     end drift;
 //   * the plug's mass and velocity in the last checkpoint of the measured time that holds
 //     it whole (its lowest cell at least two cells above the grid's lower side).
 // Files: projectile_<nx>x<ny>.csv (t, velocity, mass of the projectile in the grid, every

@@ -4,15 +4,15 @@ plugging_coarse.sh).
 
 usage: check_plugging.py OUT
 Bounds from the levels measured with correction = "budget_momentum" (pipelines/plugging/
-README.md): residual velocity 149.8 / 178.5 m/s at h = 0.5 / 0.25 mm, plug 16.28 / 16.82 g
-at 172.6 / 180.0 m/s; each grows with resolution, the residual velocity by 28.7 m/s from
+README.md): residual velocity 149.8 / 179.5 m/s at h = 0.5 / 0.25 mm, plug 16.28 / 16.82 g
+at 160.2 / 180.0 m/s; each grows with resolution, the residual velocity by 29.7 m/s from
 0.5 to 0.25 mm, so the coarse value must lie between its measured value less one such step
 and the finer level's (the plug's mass likewise, by 0.54 g). The test writes checkpoints
-every 20 us instead of 10 (output times clip steps): 153.3 m/s and 15.89 g. The plug separates by 100 us
-at 0.5 mm (110 us at 0.25 mm: the output interval bounds it), the projectile's velocity
-has settled (drift 0.04 m/s over the last 20 us). Conservation at this level: mass +0.013 %
-at the end (largest 0.018 %), energy +0.057 %, axial momentum 7e-12 %; the issue's
-criterion is 0.1 % of mass.
+every 20 us instead of 10 (output times clip steps): 152.9 m/s and 15.89 g. The plug
+separates by 100 us at 0.5 mm (110 us at 0.25 mm: the output interval bounds it), the
+projectile's velocity has settled (it varies by 0.01 m/s over its quietest 20 us after the
+separation). Conservation at this level: mass +0.013 % at the end (largest 0.018 %), energy
++0.057 %, axial momentum 7e-12 %; the issue's criterion is 0.1 % of mass.
 """
 import csv
 import json
@@ -23,7 +23,7 @@ import sys
 from bounds import check_bounds, check_conservation
 
 BOUNDS = {
-    "residual_velocity_m_s": (149.8 - 28.7, 178.5),
+    "residual_velocity_m_s": (149.8 - 29.7, 179.5),
     "plug_mass_g": (16.28 - 0.54, 16.82),
 }
 
@@ -37,7 +37,7 @@ def main():
     if m.get("outcome") != "perforated":
         fails.append("outcome %s, not perforated" % m.get("outcome"))
     if not m.get("residual_settled"):
-        fails.append("the residual velocity has not settled (drift %s m/s)" % m.get("residual_drift_m_s"))
+        fails.append("the residual velocity has not settled (range %s m/s)" % m.get("residual_range_m_s"))
     if m.get("projectile_left_grid"):
         fails.append("the projectile left the grid before the end")
     if not (isinstance(m.get("plug_separation_time_us"), (int, float)) and m["plug_separation_time_us"] <= 120):
@@ -57,9 +57,9 @@ def main():
     for p in ("residual.png", "history.png", "sequence.png", "summary.json", "v298/post/projectile_80x238.csv"):
         if not os.path.exists(os.path.join(out, p)):
             fails.append("no " + p)
-    print("plugging coarse: vr %.1f m/s (settled, drift %.2g), plug %.2f g at %.1f m/s, separated by %.0f us; "
+    print("plugging coarse: vr %.1f m/s (settled, range %.2g), plug %.2f g at %.1f m/s, separated by %.0f us; "
           "mass %.2g %% (largest %.2g %%), energy %.2g %%" % (
-              m["residual_velocity_m_s"], m["residual_drift_m_s"], m["plug_mass_g"], m["plug_velocity_m_s"],
+              m["residual_velocity_m_s"], m["residual_range_m_s"], m["plug_mass_g"], m["plug_velocity_m_s"],
               m["plug_separation_time_us"], c["mass_pct"], c["mass_pct_max_abs"], c["energy_pct"]))
     if fails:
         print("FAIL: " + "; ".join(fails))
