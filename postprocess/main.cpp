@@ -134,15 +134,17 @@ int post(const Options& o0) {
   const RunState& finest = finals[order.back()].second;
   const std::string name = o.case_name.empty() ? finest.scene.name : o.case_name;
   if (o.out.empty()) o.out = "runs/" + name;
-  fs::create_directories(o.out);
   const Mode& mode = mode_of(finest.scene);
   for (const auto& [k, s] : finals)
     if (s.scene.solver.mode != finest.scene.solver.mode)
       throw InputError(s.scene.path + ": a level of mode " + s.scene.solver.mode + " among levels of mode " + mode.name);
+  // Checked before the output folder is made: bad input leaves nothing behind.
+  const std::string run_mode = runs[order.back()].dir + " (mode " + finest.scene.solver.mode + ")";
   if (!mode.case_metrics && !o.metrics.family.empty())
-    throw InputError("--metrics " + o.metrics.family + ": needs a multimaterial run");
+    throw InputError("--metrics " + o.metrics.family + ": needs a multimaterial run, not " + run_mode);
   if (!mode.case_metrics && !o.metrics.reference.empty())
-    throw InputError("--reference " + o.metrics.reference + ": needs a multimaterial run");
+    throw InputError("--reference " + o.metrics.reference + ": needs a multimaterial run, not " + run_mode);
+  fs::create_directories(o.out);
   auto families = families_of(mode, o);
 
   Json summary = Json::object();
