@@ -12,7 +12,8 @@
 #   PLUGGING_SPEEDS (m/s: 156 161 165 173 182 190 250 298), PLUGGING_CELL_MM (0.1, the
 #   paper's mesh: about 0.8 h per speed on one core at 298 m/s, 1.5 h at 156 m/s, and 6-9 GB
 #   of checkpoints each; SET='--set output.every="20 us"' halves the disk),
-#   PLUGGING_MESH_LEVELS (mm: 0.5 0.333 0.25 0.167), PLUGGING_MESH_SPEED (m/s, 298),
+#   PLUGGING_MESH_LEVELS (mm: 0.5 0.25 0.1667 0.125 0.1, about 1.5 h on one core),
+#   PLUGGING_MESH_SPEED (m/s, 298),
 #   PLUGGING_TARGET_MM (plate thickness, 8; at most 30), PLUGGING_RADIUS_MM (the plate's and
 #   the grid's outer radius, clamped there, 40; pipelines/plugging/README.md), PLUGGING_DIR
 #   (runs/plugging),
@@ -24,7 +25,7 @@
 PLUGGING_SCENE := pipelines/plugging/plugging.toml
 PLUGGING_SPEEDS ?= 156 161 165 173 182 190 250 298
 PLUGGING_CELL_MM ?= 0.1
-PLUGGING_MESH_LEVELS ?= 0.5 0.333 0.25 0.167
+PLUGGING_MESH_LEVELS ?= 0.5 0.25 0.1667 0.125 0.1
 PLUGGING_MESH_SPEED ?= 298
 PLUGGING_TARGET_MM ?= 8
 PLUGGING_RADIUS_MM ?= 40
