@@ -14,8 +14,8 @@ DIR/RUN/post/projectile_<nx>x<ny>.csv; writes
                      ours and of the experiment (vbl: the ballistic limit)
   DIR/residual.png   residual against impact velocity, with the fits
   DIR/history.png    the projectile's velocity against time per impact speed
-  DIR/sequence.png   the perforation at the highest speed: the bodies (their level sets,
-                     cracks included) and the cracks' markers at up to six checkpoints
+  DIR/sequence.png   the perforation at the highest speed: the bodies and their cracks at
+                     six checkpoints (the fronts crater-post wrote, RUN/post/fronts_*.csv)
 mesh: reads DIR/summary.json (the levels of one speed); writes DIR/mesh.csv (per level:
 cell size, cells, wall time, cell updates/s, residual velocity, plug, kinetic-energy loss,
 dish, conservation errors) and DIR/mesh.png (the residual velocity and the plug against
@@ -24,7 +24,6 @@ DIR/sequence.png and DIR/cracks.png (the shear band's cracks where the plug sepa
 the finest level.
 """
 import csv
-import glob
 import json
 import math
 import os
@@ -136,53 +135,55 @@ def write_csv(path, rows, header=None):
             w.writerow({k: fmt(v) for k, v in r.items()})
 
 
-def draw_bodies(ax, name, xlim, ylim, np, h5py):
-    """The bodies of checkpoint `name` on ax (the level sets, whose zero contour is the body
-    less its cracks, and the crack loops' markers); returns its time (s)."""
-    with h5py.File(name, "r") as f:
-        g = f["grid"].attrs
-        lower, h, ghost = g["lower"], g["spacing"], int(np.ravel(g["ghost"])[0])
-        t = float(np.ravel(f.attrs["time"])[0]) if "time" in f.attrs else math.nan
-        for body, color in (("target", "tab:blue"), ("projectile", "tab:gray")):
-            key = "fields/levelset/" + body
-            if key not in f:
-                continue
-            phi = f[key][:]
-            ny, nx = phi.shape
-            x = 1e3 * (lower[0] + (np.arange(nx) - ghost + 0.5) * h[0])
-            y = 1e3 * (lower[1] + (np.arange(ny) - ghost + 0.5) * h[1])
-            ax.contourf(x, y, phi, levels=[-1e30, 0.0], colors=[color], alpha=0.6)
-        for key in f["fronts"]:
-            if ".crack" in key:
-                ax.plot(1e3 * f["fronts"][key]["x"][:], 1e3 * f["fronts"][key]["y"][:], "-", color="tab:red", lw=0.6)
+def read_fronts(path):
+    """crater-post's fronts_<nx>x<ny>.csv: {time_us: [(body, crack, [(r, z), ...]), ...]}."""
+    if not os.path.exists(path):
+        return {}
+    fronts = {}
+    with open(path) as f:
+        for r in csv.DictReader(f):
+            t = float(r["time_us"])
+            key = (t, r["front"])
+            fronts.setdefault(key, (r["body"], r["crack"] == "1", []))[2].append((float(r["r_mm"]), float(r["z_mm"])))
+    by_time = {}
+    for (t, _), front in sorted(fronts.items()):
+        by_time.setdefault(t, []).append(front)
+    return by_time
+
+
+def draw_bodies(ax, fronts, xlim, ylim):
+    """The bodies of one checkpoint: each front filled (the target blue, the projectile
+    grey), its cracks cut out and outlined."""
+    for body, crack, pts in sorted(fronts, key=lambda f: f[1]):  # cracks last, over their body
+        r, z = [p[0] for p in pts], [p[1] for p in pts]
+        if crack:
+            ax.fill(r, z, color="white")
+            ax.plot(r + r[:1], z + z[:1], "-", color="tab:red", lw=0.6)
+        else:
+            ax.fill(r, z, color="tab:blue" if body == "target" else "tab:gray", alpha=0.6, lw=0)
     ax.set_xlim(*xlim)
     ax.set_ylim(*ylim)
     ax.set_aspect("equal")
     ax.set_xlabel("r (mm)")
-    return t
 
 
-def h5_modules():
-    try:
-        import h5py
-        import numpy as np
-    except ImportError:
-        return None
-    return np, h5py
-
-
-def sequence(run_dir, path, title):
-    """The bodies at up to six checkpoints of run_dir, evenly spread over the run."""
-    mods = h5_modules()
-    files = sorted(glob.glob(os.path.join(run_dir, "[0-9]*.h5")))
-    if not mods or not files:
+def sequence(fronts_csv, t_sep, path, title):
+    """The bodies at the checkpoints spread over the run whose fronts crater-post wrote (it
+    adds the plug's separation, t_sep, for crack_path: left out here unless it is one of
+    them)."""
+    by_time = read_fronts(fronts_csv)
+    if not by_time:
         return
-    picks = [files[round(k * (len(files) - 1) / 5.0)] for k in range(6)] if len(files) > 6 else files
+    times = sorted(by_time)
+    if len(times) > 6:
+        times = [t for t in times if not abs(t - t_sep) < 1e-6 * max(1.0, t)]
+    picks = [times[round(k * (len(times) - 1) / 5.0)] for k in range(6)] if len(times) > 6 else times
+    picks = sorted(set(picks))
     fig, axes = plt.subplots(1, len(picks), figsize=(2.4 * len(picks), 5), sharey=True)
     axes = list(axes) if len(picks) > 1 else [axes]
-    for ax, name in zip(axes, picks):
-        t = draw_bodies(ax, name, (0, 30), (0, 60), *mods)
-        ax.set_title("%.0f us" % (1e6 * t), fontsize=9)
+    for ax, t in zip(axes, picks):
+        draw_bodies(ax, by_time[t], (0, 30), (0, 60))
+        ax.set_title("%.0f us" % t, fontsize=9)
     axes[0].set_ylabel("z (mm)")
     fig.suptitle(title, fontsize=9)
     fig.tight_layout()
@@ -190,25 +191,20 @@ def sequence(run_dir, path, title):
     plt.close(fig)
 
 
-def crack_path(run_dir, t_us, path, title):
-    """The shear band's cracks at the checkpoint of time t_us (the plug's separation), close
-    up around the projectile's edge."""
-    mods = h5_modules()
-    if not mods or not math.isfinite(t_us):
+def crack_path(fronts_csv, t_us, path, title):
+    """The shear band's cracks at the plug's separation (t_us), close up around the
+    projectile's edge."""
+    by_time = read_fronts(fronts_csv)
+    t = next((t for t in by_time if math.isfinite(t_us) and abs(t - t_us) < 1e-6 * max(1.0, t_us)), None)
+    if t is None:
         return
-    np, h5py = mods
-    for name in sorted(glob.glob(os.path.join(run_dir, "[0-9]*.h5"))):
-        with h5py.File(name, "r") as f:
-            t = float(np.ravel(f.attrs["time"])[0]) if "time" in f.attrs else math.nan
-        if abs(1e6 * t - t_us) < 1e-6 * max(1.0, t_us):
-            fig, ax = plt.subplots(figsize=(5, 6))
-            draw_bodies(ax, name, (4, 20), (0, 40), np, h5py)
-            ax.set_ylabel("z (mm)")
-            ax.set_title("%s: cracks at %.0f us" % (title, t_us), fontsize=9)
-            fig.tight_layout()
-            fig.savefig(path, dpi=130)
-            plt.close(fig)
-            return
+    fig, ax = plt.subplots(figsize=(5, 6))
+    draw_bodies(ax, by_time[t], (4, 20), (0, 40))
+    ax.set_ylabel("z (mm)")
+    ax.set_title("%s: cracks at %.0f us" % (title, t_us), fontsize=9)
+    fig.tight_layout()
+    fig.savefig(path, dpi=130)
+    plt.close(fig)
 
 
 def table(out, paper_path, runs):
@@ -232,10 +228,11 @@ def table(out, paper_path, runs):
                 h = [(float(a["t_s"]), float(a["projectile_velocity_m_s"])) for a in csv.DictReader(f)]
             histories.append((vi, h))
     rows.sort(key=lambda r: r["vi_m_s"])
-    speeds = [(r["vi_m_s"], run) for r, run in zip(rows_in_order, runs)]
-    if speeds:
-        v, run = max(speeds)
-        sequence(os.path.join(out, run), os.path.join(out, "sequence.png"), "%.0f m/s" % v)
+    fastest = max(zip(rows_in_order, runs), key=lambda x: x[0]["vi_m_s"], default=None)
+    if fastest:
+        r, run = fastest
+        sequence(os.path.join(out, run, "post", "fronts_%s.csv" % r["cells"]), r["plug_separation_us"],
+                 os.path.join(out, "sequence.png"), "%.0f m/s" % r["vi_m_s"])
     write_csv(os.path.join(out, "table6.csv"), rows,
               "# Table 6 of Wu et al. 2014 (residual velocity, m/s) against crater; error against the experiment\n")
     vi = [r["vi_m_s"] for r in rows]
@@ -300,11 +297,11 @@ def mesh(out, paper_path):
     fig.tight_layout()
     fig.savefig(os.path.join(out, "mesh.png"), dpi=110)
     plt.close(fig)
-    h_fine, finest, t_sep = min(zip([r["h_mm"] for r in rows], [os.path.dirname(lv["checkpoint"]) for lv in levels],
-                                    [r["plug_separation_us"] for r in rows]))
-    label = "%.0f m/s, h = %.4g mm" % (vi, h_fine)
-    sequence(finest, os.path.join(out, "sequence.png"), label)
-    crack_path(finest, t_sep, os.path.join(out, "cracks.png"), label)
+    fine = min(rows, key=lambda r: r["h_mm"])
+    fronts_csv = os.path.join(out, "fronts_%s.csv" % fine["cells"])
+    label = "%.0f m/s, h = %.4g mm" % (vi, fine["h_mm"])
+    sequence(fronts_csv, fine["plug_separation_us"], os.path.join(out, "sequence.png"), label)
+    crack_path(fronts_csv, fine["plug_separation_us"], os.path.join(out, "cracks.png"), label)
     print("plugging-mesh at %.0f m/s (experiment %.1f m/s): h, vr, plug g, plug m/s, wall s" % (vi, exp))
     for r in rows:
         print("  %.4g mm  %6.1f  %5.2f  %6.1f  %7.1f" % (r["h_mm"], r["vr_m_s"], r["plug_mass_g"],

@@ -22,6 +22,7 @@ constexpr double kSettleWindow = 20e-6; // s: the residual velocity has settled 
 constexpr double kSettleShare = 0.01;   // ... by at most this share of the impact speed
 constexpr double kPlugShare = 0.1;      // a plug holds at least this share of rho pi a^2 T
 constexpr std::size_t kMaxCsvRows = 4000;
+constexpr std::size_t kPictureCheckpoints = 6;  // checkpoints whose fronts the pictures draw
 
 const BodySpec& plugging_body(const Scene& scene, const std::string& name) {
   for (const auto& b : scene.bodies)
@@ -60,6 +61,20 @@ PlatePieces plate_pieces(const RunState& s, double a, double plug_min_kg) {
       ++out.debris;
   }
   return out;
+}
+
+// The checkpoint's fronts as rows time_us,front,body,crack,index,r_mm,z_mm (mm, us).
+std::string front_rows(const RunState& s) {
+  std::string text;
+  char buf[128];
+  for (const auto& f : s.fronts)
+    for (std::size_t k = 0; k < f.size(); ++k) {
+      std::snprintf(buf, sizeof buf, "%.6g,", 1e6 * s.header.time);
+      text += buf + f.name + "," + f.body + (f.crack ? ",1," : ",0,");
+      std::snprintf(buf, sizeof buf, "%zu,%.5f,%.5f\n", k, 1e3 * f.x[k], 1e3 * f.y[k]);
+      text += buf;
+    }
+  return text;
 }
 
 }  // namespace
@@ -108,14 +123,17 @@ MetricList plugging_metrics(const RunFolder& run, const BudgetSeries& b, const s
   // The plate's pieces per checkpoint of the measured time.
   bool perforated = false;
   double t_sep = kNaN;
+  std::size_t sep_index = 0;
   PlatePieces last_plug, last;
   bool have_plug_whole = false;
   const double h = scene.grid.h(1), floor_z = scene.grid.lower[1] + 2 * h;
+  std::vector<std::string> fronts;  // per checkpoint, its rows of the fronts CSV
   for (const auto& path : run.checkpoints) {
     RunState s = &path == &run.checkpoints.front() ? std::move(first) : load_run_state(path, attach_mode);
     if (s.header.time > t_end * (1 + 1e-12)) break;
+    fronts.push_back(front_rows(s));
     PlatePieces p = plate_pieces(s, a, kPlugShare * plug_nominal);
-    if (p.has_plug && !perforated) perforated = true, t_sep = p.t;
+    if (p.has_plug && !perforated) perforated = true, t_sep = p.t, sep_index = fronts.size() - 1;
     if (p.has_plug && p.plug.lower >= floor_z) last_plug = p, have_plug_whole = true;
     last = std::move(p);
   }
@@ -186,6 +204,18 @@ MetricList plugging_metrics(const RunFolder& run, const BudgetSeries& b, const s
     csv += buf;
   }
   write_text_atomic(out_dir + "/projectile_" + cells_tag(scene.grid) + ".csv", csv);
+
+  // The fronts for the pictures: six checkpoints spread evenly over the measured time, and
+  // the plug's separation.
+  std::string ftext = "time_us,front,body,crack,index,r_mm,z_mm\n";
+  const std::size_t nf = fronts.size();
+  const std::size_t last_q = kPictureCheckpoints - 1;
+  for (std::size_t k = 0; k < nf; ++k) {
+    bool pick = nf <= kPictureCheckpoints || (perforated && k == sep_index);
+    for (std::size_t q = 0; q <= last_q && !pick; ++q) pick = k == (q * (nf - 1) + last_q / 2) / last_q;
+    if (pick) ftext += fronts[k];
+  }
+  write_text_atomic(out_dir + "/fronts_" + cells_tag(scene.grid) + ".csv", ftext);
   return m;
 }
 

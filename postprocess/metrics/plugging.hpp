@@ -27,7 +27,9 @@
 //   * the plug's mass and velocity in the last checkpoint of the measured time that holds
 //     it whole (its lowest cell at least two cells above the grid's lower side).
 // Files: projectile_<nx>x<ny>.csv (t, velocity, mass of the projectile in the grid, every
-// step up to the measured end, thinned to at most 4000 rows).
+// step up to the measured end, thinned to at most 4000 rows); fronts_<nx>x<ny>.csv (every
+// front's markers, time_us,front,body,crack,index,r_mm,z_mm, at six checkpoints spread
+// evenly over the measured time and at the plug's separation: what the pipeline draws).
 #include <string>
 
 #include "postprocess/metrics/budget_series.hpp"

@@ -54,7 +54,8 @@ def main():
                                                                                  m["residual_velocity_m_s"]))
     elif float(rows[0]["vr_experiment_m_s"]) != 241.4:
         fails.append("table6.csv's experiment at 298 m/s is %s, not 241.4" % rows[0]["vr_experiment_m_s"])
-    for p in ("residual.png", "history.png", "sequence.png", "summary.json", "v298/post/projectile_80x238.csv"):
+    for p in ("residual.png", "history.png", "sequence.png", "summary.json", "v298/post/projectile_80x238.csv",
+              "v298/post/fronts_80x238.csv"):
         if not os.path.exists(os.path.join(out, p)):
             fails.append("no " + p)
     print("plugging coarse: vr %.1f m/s (settled, range %.2g), plug %.2f g at %.1f m/s, separated by %.0f us; "
