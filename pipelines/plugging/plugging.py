@@ -209,7 +209,7 @@ def crack_path(fronts_csv, t_us, path, title):
 
 def table(out, paper_path, runs):
     paper = read_paper(paper_path)
-    rows, histories, rows_in_order = [], [], []
+    rows, histories, fastest = [], [], None
     for run in runs:
         path = os.path.join(out, run, "post", "summary.json")
         lv = load(path)["levels"][-1]
@@ -221,14 +221,14 @@ def table(out, paper_path, runs):
                "error_m_s": r["vr_m_s"] - exp, "error_pct": 100 * (r["vr_m_s"] - exp) / exp if exp else math.nan}
         row.update({k: v for k, v in r.items() if k != "vr_m_s"})
         rows.append(row)
-        rows_in_order.append(row)
+        if fastest is None or vi > fastest[0]["vi_m_s"]:
+            fastest = (row, run)
         hist = os.path.join(out, run, "post", "projectile_%dx%d.csv" % tuple(lv["cells"]))
         if os.path.exists(hist):
             with open(hist) as f:
                 h = [(float(a["t_s"]), float(a["projectile_velocity_m_s"])) for a in csv.DictReader(f)]
             histories.append((vi, h))
     rows.sort(key=lambda r: r["vi_m_s"])
-    fastest = max(zip(rows_in_order, runs), key=lambda x: x[0]["vi_m_s"], default=None)
     if fastest:
         r, run = fastest
         sequence(os.path.join(out, run, "post", "fronts_%s.csv" % r["cells"]), r["plug_separation_us"],

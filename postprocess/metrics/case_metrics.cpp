@@ -60,8 +60,7 @@ void CaseMetrics::add_level(Json& metrics, const RunFolder& run, const RunState&
   lf.h = g.h(0);
   if (request_.family == "taylor") {
     lf.figures = taylor_metrics(final, b);
-    write_taylor_outline_csv(out_ + "/outline_" + std::to_string(g.cells[0]) + "x" + std::to_string(g.cells[1]) + ".csv",
-                             final);
+    write_taylor_outline_csv(out_ + "/outline_" + cells_tag(g) + ".csv", final);
     initial_ = taylor_initial(final.scene);
   } else if (request_.family == "impact-1d") {
     lf.figures = impact_1d_metrics(run, b, out_ + "/profile.csv");  // the finest level's stays
@@ -73,8 +72,7 @@ void CaseMetrics::add_level(Json& metrics, const RunFolder& run, const RunState&
     lf.figures = spall_1d_metrics(run, out_);
     case_reference_ = spall_1d_reference(final.scene);
   } else if (request_.family == "spall") {
-    lf.figures =
-        crater_metrics(final, out_ + "/crater_" + std::to_string(g.cells[0]) + "x" + std::to_string(g.cells[1]) + ".csv");
+    lf.figures = crater_metrics(final, out_ + "/crater_" + cells_tag(g) + ".csv");
   } else if (request_.family == "plugging") {
     lf.figures = plugging_metrics(run, b, out_);
   }

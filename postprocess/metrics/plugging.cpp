@@ -36,7 +36,7 @@ std::size_t material_index(const BudgetSeries& b, const std::string& name, const
   throw InputError(scene.path + ": --metrics plugging: the budget log has no material '" + name + "'");
 }
 
-// The plate's pieces of one checkpoint: the main part, the plug (nullptr: none) and the
+// The plate's pieces of one checkpoint: the main part, the plug (if has_plug) and the
 // number of the others.
 struct PlatePieces {
   double t = 0;

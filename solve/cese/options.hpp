@@ -64,11 +64,14 @@ struct Options {
 // derivatives; periodic: wraps to the opposite side.
 enum class Boundary { mirror, axis, slip_wall, clamped_wall, outflow, inflow, periodic };
 
-// A side whose ghosts are an image of the domain (reflected or rotated): no material
-// crosses it.
-inline bool is_wall_like(Boundary b) {
-  return b == Boundary::mirror || b == Boundary::axis || b == Boundary::slip_wall || b == Boundary::clamped_wall;
+// A wall of the domain (a symmetry plane, a slip or a clamped wall): its face has area,
+// the budgets count what it takes.
+inline bool is_rigid_wall(Boundary b) {
+  return b == Boundary::mirror || b == Boundary::slip_wall || b == Boundary::clamped_wall;
 }
+// A side whose ghosts are an image of the domain (reflected or rotated): a wall or the
+// axis; no material crosses it.
+inline bool is_wall_like(Boundary b) { return is_rigid_wall(b) || b == Boundary::axis; }
 
 inline const char* to_string(Boundary b) {
   switch (b) {

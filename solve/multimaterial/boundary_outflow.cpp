@@ -12,7 +12,7 @@ BoundaryOutflow::BoundaryOutflow(const Grid& grid, const cese::Boundaries& bc, s
     const cese::Boundary kind = bc[k].kind;
     open_[k] = kind == cese::Boundary::outflow;
     // The r = 0 axis is a mirror too, but its face has no area: it passes nothing.
-    wall_[k] = kind == cese::Boundary::mirror || kind == cese::Boundary::slip_wall || kind == cese::Boundary::clamped_wall;
+    wall_[k] = cese::is_rigid_wall(kind);
   }
 }
 

@@ -50,9 +50,9 @@ SideRules SideRules::of(const cese::Boundaries& bc) {
   SideRules r;
   for (int k = 0; k < 4; ++k) {
     const cese::Boundary b = bc[std::size_t(k)].kind;
-    r.wall[std::size_t(k)] = b == cese::Boundary::slip_wall || b == cese::Boundary::mirror || b == cese::Boundary::clamped_wall;
+    r.wall[std::size_t(k)] = cese::is_rigid_wall(b);
     r.clamped[std::size_t(k)] = b == cese::Boundary::clamped_wall;
-    r.mirror[std::size_t(k)] = r.wall[std::size_t(k)] || b == cese::Boundary::axis;
+    r.mirror[std::size_t(k)] = cese::is_wall_like(b);
     r.open[std::size_t(k)] = b == cese::Boundary::outflow;
   }
   return r;
