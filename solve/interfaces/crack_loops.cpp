@@ -299,8 +299,17 @@ LoopMerge merge_loops(const Front& a, const Front& b, double merge_distance, Fro
     // 1.6e-4 mm^2 gave a "union" of 23 markers and 8.3e-4 mm^2; the crack was gone and the
     // failed vertices it had covered nucleated again). Then the larger loop stands for
     // the union (what of the smaller lies outside it is lost).
-    const double area_a = polygon_area(a), area_b = polygon_area(b);
-    if (polygon_area(assemble(a, b, seq)) < std::max(area_a, area_b) - std::min(std::fabs(area_a), std::fabs(area_b))) {
+    const double area_a = polygon_area(a), area_b = polygon_area(b), area_u = polygon_area(assemble(a, b, seq));
+    // The outline of the union encloses the holes too (material enclosed by both loops),
+    // so it exceeds the loops' summed area by at least the holes' area. A hole bigger than
+    // a sliver (merge_distance^2) is a piece of material that the two loops cut loose: a
+    // fragment, not void. The loops stay apart (the level set's union of the cracks keeps
+    // the fragment inside them as material). Filled, it was void: crack-2d at 20 cells/mm
+    // turned a 5.9-cell peninsula of its spall crack into void when a loop cut its neck,
+    // its content went to the vertices beside that loop (density x 3.6 there) and the run
+    // stopped on a non-physical state the next step.
+    if (area_u > area_a + area_b + merge_distance * merge_distance) return LoopMerge::none;
+    if (area_u < std::max(area_a, area_b) - std::min(std::fabs(area_a), std::fabs(area_b))) {
       const int larger = area_b > area_a ? 1 : 0;
       seq.clear();
       for (std::size_t k = 0; k < (larger ? b : a).size(); ++k) seq.push_back({larger, k});

@@ -35,13 +35,16 @@ enum class LoopMerge { none, swallowed, joined, bridged };
 // and flags, and every kept marker keeps its attribute values (a's attribute order).
 //   joined:    some markers of one loop lie inside the other: the markers inside the
 //              other loop are deleted and the remaining arcs are linked into the outline
-//              of the union (holes enclosed by both loops are dropped);
+//              of the union (holes enclosed by both loops, slivers of material up to
+//              merge_distance^2 in all, are dropped: they become void);
 //   swallowed: every marker of one loop lies inside the other: out is the outer loop;
 //              also where the joined outline would enclose less than the larger loop
 //              less the smaller's area (a walk that closed early): out is the larger loop;
 //   bridged:   disjoint, loop_gap < merge_distance: both loops linked by two side-by-side
 //              links at their closest marker pair (a thin strip of void is added);
-//   none:      otherwise, out untouched. Also when the loops cross with no marker of
+//   none:      otherwise, out untouched. Also when the union would enclose holes of more
+//              than merge_distance^2 (a fragment of material that the loops cut loose: it
+//              stays material between the two loops). Also when the loops cross with no marker of
 //              either inside the other (links longer than the overlap: not a case marker
 //              spacings well below the loop radius produce); the level set union of the
 //              cracks still holds both.
@@ -49,6 +52,7 @@ enum class LoopMerge { none, swallowed, joined, bridged };
 LoopMerge merge_loops(const Front& a, const Front& b, double merge_distance, Front& out);
 
 // Merges pairs among `cracks` until no two loops lie within merge_distance of each other
+// (but pairs whose union would enclose a fragment, see merge_loops)
 // (bounding boxes filter the pairs first); returns the number of merges. A merged loop
 // takes the place and name of the earlier of the two, the later one is erased, the order
 // of the others is kept; the result depends on the input alone (bit for bit).

@@ -336,17 +336,67 @@ TEST(CrackLoops, CrossingChainsJoinAcrossFourCrossings) {
   EXPECT_LT(fill, 4 * 0.5 * s * s);
 }
 
-TEST(CrackLoops, RingDropsTheEnclosedHole) {
-  // 12 loops on a circle of radius R (neighbours 0.99 apart): the last merge closes the
-  // ring, the material inside it is enclosed by both loops and becomes void too.
-  const double R = 12 / (2 * kPi), r = 0.55;
+namespace {
+
+// 12 loops of radius 0.55 on a circle of radius R (neighbours 0.99 apart), merged.
+std::vector<Front> ring_of_loops(double R, double merge_distance, std::vector<Front>& seeds, int& merges) {
   std::vector<Front> ring;
   for (int k = 0; k < 12; ++k) {
     const double t = 2 * kPi * k / 12;
-    ring.push_back(crack_loop("c" + std::to_string(k), "p", R * std::cos(t), R * std::sin(t), r, 0.1));
+    ring.push_back(crack_loop("c" + std::to_string(k), "p", R * std::cos(t), R * std::sin(t), 0.55, 0.1));
   }
-  const std::vector<Front> seeds = ring;
-  ASSERT_EQ(merge_all(ring, 0.2), 11);
+  seeds = ring;
+  merges = merge_all(ring, merge_distance);
+  return ring;
+}
+
+}  // namespace
+
+TEST(CrackLoops, RingKeepsTheFragmentItCutsLoose) {
+  // The last loop of the ring overlaps both ends of the chain of the other 11: their union
+  // would enclose the disk inside the ring (about 6.5, far above merge_distance^2 = 0.04),
+  // a piece of material cut loose. The loops stay apart and the disk stays material.
+  const double R = 12 / (2 * kPi);
+  std::vector<Front> seeds;
+  int merges = 0;
+  const std::vector<Front> ring = ring_of_loops(R, 0.2, seeds, merges);
+  EXPECT_EQ(merges, 10);
+  ASSERT_EQ(ring.size(), 2u);
+  for (const Front& f : ring) {
+    EXPECT_EQ(self_intersections(f), 0);
+    EXPECT_FALSE(point_inside(f, 0, 0));
+  }
+  // Every seed's centre lies inside one of the two; their union is the seeds' union.
+  for (int k = 0; k < 12; ++k) {
+    const double t = 2 * kPi * k / 12;
+    EXPECT_TRUE(point_inside(ring[0], R * std::cos(t), R * std::sin(t)) ||
+                point_inside(ring[1], R * std::cos(t), R * std::sin(t))) << k;
+  }
+  const double half = R + 0.55;
+  const double kept = sampled_area([&](double x, double y) {
+    return point_inside(ring[0], x, y) || point_inside(ring[1], x, y);
+  }, half);
+  const double seeded = sampled_area([&](double x, double y) {
+    for (const Front& f : seeds)
+      if (point_inside(f, x, y)) return true;
+    return false;
+  }, half);
+  std::printf("ring kept: union of the two %.5f, of the seeds %.5f\n", kept, seeded);
+  // The 10 merges' crossings fill notches: < 2 x 10 s^2 / 2 (a sampled union, not the
+  // outline: the two loops overlap; measured 0.023).
+  const double s = 2 * kPi * 0.55 / 35;
+  EXPECT_GT(kept - seeded, -kSampling);
+  EXPECT_LT(kept - seeded, 20 * 0.5 * s * s + kSampling);
+}
+
+TEST(CrackLoops, RingWithinTheSliverLimitDropsTheHole) {
+  // The same ring merged with merge_distance 3 (sliver limit 9, above the enclosed disk):
+  // the last merge closes the ring and the disk becomes void with it.
+  const double R = 12 / (2 * kPi), r = 0.55;
+  std::vector<Front> seeds;
+  int merges = 0;
+  const std::vector<Front> ring = ring_of_loops(R, 3.0, seeds, merges);
+  ASSERT_EQ(merges, 11);
   ASSERT_EQ(ring.size(), 1u);
   const Front& u = ring[0];
   EXPECT_EQ(self_intersections(u), 0);
