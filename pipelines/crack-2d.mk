@@ -1,7 +1,7 @@
 # make crack-2d: a crack that must curve. A short Al 1100 flyer strikes a wider Al 1100
 # plate, planar x-y, the plate's void growth and crack growth on
 # (pipelines/crack-2d/crack-2d.toml says why this case). Stage by stage at CRACK2D_LEVELS
-# cells per mm (10: 34 s on one core; 20 now stops on a non-physical state, pipelines/crack-2d/README.md); crater-post writes the cracks (cracks.csv,
+# cells per mm (10: 2.4 s, 20: 15 s on two threads, pipelines/crack-2d/README.md); crater-post writes the cracks (cracks.csv,
 # crack_summary.csv, metrics.cracks, metrics.fragments) and pipelines/crack-2d/crack_2d.py
 # draws the crack paths over the bodies' outlines at several times. Variables:
 # CRACK2D_LEVELS (cells per mm: 10), CRACK2D_DIR (runs/crack-2d), SET (crater-pre

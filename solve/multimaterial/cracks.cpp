@@ -13,8 +13,14 @@ namespace crater::multimaterial {
 namespace {
 
 // Recipients of a loop's content: the vertices inside the new surface within this many
-// vertex steps of the failed vertex the loop was placed around.
-constexpr int kHandOverReach = 2;
+// vertex steps of the failed vertex the loop was placed around, and farther (up to
+// kHandOverMaxReach) while what they receive exceeds kHandOverShare of their own content
+// (in budget weight, the lost area over theirs). A loop's 0.07 h^2 against some 10 h^2 at
+// reach 2 never widens it; a merge that drops a sliver of material (up to the merge
+// distance squared, 1.56 h^2) would otherwise add 15 % to the density of the few vertices
+// beside a face.
+constexpr int kHandOverReach = 2, kHandOverMaxReach = 6;
+constexpr double kHandOverShare = 0.05;
 
 bool can_fail(const Material& m) { return m.models.damage_model || m.models.void_model; }
 
@@ -240,10 +246,11 @@ void Cracks::grow(std::vector<Front>& fronts, std::vector<Material>& mats, Level
 
 // What the new surface took out of the material: the crack's growth in area (budget_area),
 // filled with the mean conserved state of the body's failed vertices. It goes to the
-// material's vertices inside the new surface within kHandOverReach vertices of them, the
-// same share per unit of their budget weight (the smoothed Heaviside over the solution
-// elements, as budgets.cpp counts): the lost state mixed into theirs (a sum of admissible
-// states stays admissible), every conserved component kept.
+// material's vertices inside the new surface within kHandOverReach vertices of them (or
+// farther, see kHandOverShare), the same share per unit of their budget weight (the
+// smoothed Heaviside over the solution elements, as budgets.cpp counts): the lost state
+// mixed into theirs (a sum of admissible states stays admissible), every conserved
+// component kept.
 //
 // Why the loop's area and not the change of the budgets' measure: the smoothed Heaviside
 // sees a crack thinner than its width (2 x 1.5 h) as 0.45 h wide whatever its true opening
@@ -258,24 +265,33 @@ void Cracks::hand_over(Material& m, int body, const std::vector<Candidate>& fail
   auto& V = m.solver->vertices();
   double mean[kMaxComponents] = {};
   int count = 0;
-  std::vector<char> near(std::size_t(n0 + 1) * std::size_t(n1 + 1), 0);
   for (const auto& c : failed) {
     if (c.body != body) continue;
     const std::size_t p = g.node(c.i, c.j);
     for (int k = 0; k < nc; ++k) mean[k] += V.U[k][p];
     ++count;
-    for (int jj = std::max(c.j - kHandOverReach, 0); jj <= std::min(c.j + kHandOverReach, n1); ++jj)
-      for (int ii = std::max(c.i - kHandOverReach, 0); ii <= std::min(c.i + kHandOverReach, n0); ++ii)
-        near[std::size_t(jj) * std::size_t(n0 + 1) + std::size_t(ii)] = 1;
   }
   if (count == 0 || !(grown > 0.0)) return;
   double lost[kMaxComponents];
   for (int k = 0; k < nc; ++k) lost[k] = grown * mean[k] / count;
+  // The recipients within `reach` of the failed vertices and their budget weight W.
+  std::vector<char> near(std::size_t(n0 + 1) * std::size_t(n1 + 1), 0);
   double W = 0.0;
-  for (int j = 0; j <= n1; ++j)
-    for (int i = 0; i <= n0; ++i)
-      if (near[std::size_t(j) * std::size_t(n0 + 1) + std::size_t(i)] && m.phi[g.node(i, j)] < 0.0)
-        W += se_moment(g, 0, i) * se_moment(g, 1, j) * heaviside(-m.phi[g.node(i, j)], eps);
+  for (int reach = kHandOverReach; reach <= kHandOverMaxReach; ++reach) {
+    std::fill(near.begin(), near.end(), 0);
+    for (const auto& c : failed) {
+      if (c.body != body) continue;
+      for (int jj = std::max(c.j - reach, 0); jj <= std::min(c.j + reach, n1); ++jj)
+        for (int ii = std::max(c.i - reach, 0); ii <= std::min(c.i + reach, n0); ++ii)
+          near[std::size_t(jj) * std::size_t(n0 + 1) + std::size_t(ii)] = 1;
+    }
+    W = 0.0;
+    for (int j = 0; j <= n1; ++j)
+      for (int i = 0; i <= n0; ++i)
+        if (near[std::size_t(j) * std::size_t(n0 + 1) + std::size_t(i)] && m.phi[g.node(i, j)] < 0.0)
+          W += se_moment(g, 0, i) * se_moment(g, 1, j) * heaviside(-m.phi[g.node(i, j)], eps);
+    if (W * kHandOverShare >= grown) break;
+  }
   if (!(W > 0.0)) {
     totals_.mass_unplaced += lost[0];
     totals_.energy_unplaced += lost[3];

@@ -47,6 +47,10 @@ set_tests_properties(multimaterial.restart_cracks PROPERTIES ENVIRONMENT "OMP_WA
 mm_test(spall_coarse spall_coarse ${CMAKE_CURRENT_SOURCE_DIR})
 mm_test(crack_2d crack_2d ${CMAKE_CURRENT_SOURCE_DIR})
 set_tests_properties(multimaterial.crack_2d PROPERTIES ENVIRONMENT "OMP_WAIT_POLICY=passive;OMP_NUM_THREADS=1" TIMEOUT 120)
+# Its 20 cells per mm level to 2.5 us (about 25 s on one core): past the non-physical state
+# at 1.96 us that a fragment filled as void caused (crack_2d_fine.sh).
+mm_test(crack_2d_fine crack_2d_fine ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(multimaterial.crack_2d_fine PROPERTIES ENVIRONMENT "OMP_WAIT_POLICY=passive;OMP_NUM_THREADS=1" TIMEOUT 180)
 # make plugging's coarse level (0.5 mm, 298 m/s, 200 us; about 50 s on one idle core): the plug
 # separates, the residual velocity settles within its measured convergence, mass within 0.1 %.
 mm_test(plugging_coarse plugging_coarse ${CMAKE_CURRENT_SOURCE_DIR})

@@ -2,7 +2,7 @@
 """Checks of crack-2d's coarse level (tests/multimaterial/crack_2d.sh): at least one crack,
 the longest one's centreline not straight, the mass error bounded.
 
-usage: check_crack_2d.py SUMMARY   (the summary.json of pipelines/crack-2d/crack_2d.py)
+usage: check_crack_2d.py SUMMARY   (the summary.json of pipelines/crack-2d/crack_2d.py; its first level)
 Bounds from the measured runs (the commit that added them): this test's run (10 cells per
 mm, 3 us, checkpoints every 0.5 us) and make crack-2d's (every 0.25 us; 10 and 20 cells
 per mm); the checkpoint instants change the steps, and with them the crack's details.
@@ -19,7 +19,9 @@ MIN_BEND_CELLS = 0.9
 # Mass error (metrics.conservation.mass_pct) at the end: -0.294 % here, -0.234 % in make
 # crack-2d (checkpoints every 0.25 us), +0.029 % at 20 cells per mm; the largest over the
 # run 0.366 %, 0.308 %, 0.258 %. Without cracks the run ends at -0.019 % (largest
-# 0.048 %). Bounds: twice the largest measured.
+# 0.048 %). Bounds: twice the largest measured. Later, with fragments kept
+# (crack_2d_fine.sh, 20 cells per mm to 2.5 us, every 0.5 us): -0.216 % (largest
+# 0.426 %); make crack-2d at 20 cells per mm to 3 us: +0.047 % (largest 0.361 %).
 MAX_MASS_PCT = 0.6
 MAX_MASS_PCT_MAX_ABS = 0.75
 

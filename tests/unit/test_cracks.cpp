@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <queue>
 
 #include "core/levelset.hpp"
@@ -199,6 +200,62 @@ TEST(Cracks, WhatTheLoopsTakeOutIsHandedOverExactly) {
   // The loops start thin: a loop of 0.15 h (0.07 h^2) and its bridge to the next (0.7 h
   // long, a marker spacing wide) take at most 0.2 h^2 each.
   EXPECT_LT(handed, 13 * 0.2 * kH * kH * U0[s.grid.node(10, 10)]);
+}
+
+// A closed polygon front through the points (in cells), markers a quarter cell apart.
+Front polygon_front(const std::vector<std::pair<double, double>>& pts, const std::string& name) {
+  Front f;
+  f.name = name, f.body = "plate", f.crack = true;
+  const double d = 0.25 * kH;
+  for (std::size_t k = 0; k < pts.size(); ++k) {
+    const auto [ax, ay] = pts[k];
+    const auto [bx, by] = pts[(k + 1) % pts.size()];
+    const int n = std::max(1, int(std::ceil(std::hypot(bx - ax, by - ay) * kH / d)));
+    for (int q = 0; q < n; ++q) f.x.push_back((ax + (bx - ax) * q / n) * kH), f.y.push_back((ay + (by - ay) * q / n) * kH);
+  }
+  f.attributes.push_back({"nucleation_time", std::vector<double>(f.size(), 0.0)});
+  return f;
+}
+
+TEST(Cracks, ASliverCutLooseIsHandedOverWideEnough) {
+  // A crack around an island of material (1 x 1.1 cells) tied to the plate by a neck 0.2
+  // cells wide; the vertex in the neck fails and its loop cuts the neck: the island is a
+  // sliver (under merge_distance^2 = 1.56 h^2), the join fills it as void. Its content
+  // exceeds 5 % of what the vertices within two cells hold (the void is around them), so
+  // the hand-over reaches farther: no vertex gains more than 5 % of its density (measured:
+  // 1.23 h^2 handed over, the largest gain 2.9 %; within two cells alone it was 16.5 %).
+  Plate s;
+  s.fronts.push_back(polygon_front({{6, 8}, {14, 8}, {14, 12}, {10.1, 12}, {10.1, 10.6}, {10.5, 10.6}, {10.5, 9.5},
+                                    {9.5, 9.5}, {9.5, 10.6}, {9.9, 10.6}, {9.9, 12}, {6, 12}},
+                                   "plate.crack000099"));
+  s.ls.project(s.fronts, s.mats);
+  ASSERT_LT(s.ls.body(0)[s.grid.node(10, 11)], 0.0) << "the neck's vertex is material";
+  ASSERT_LT(s.ls.body(0)[s.grid.node(10, 10)], 0.0) << "so is the island's";
+  s.set(10, 11, true);
+  const double eps = kHeavisideWidthCells * kH;
+  Cracks cracks(s.scene, s.grid, s.sides);
+  const std::vector<double> U0 = s.mats[0].solver->vertices().U[0];
+  const double area0 = polygon_area(s.fronts.back());
+  cracks.grow(s.fronts, s.mats, s.ls, 1e-7);
+  ASSERT_EQ(cracks.totals().nucleated, 1.0);
+  ASSERT_EQ(s.cracks().size(), 1u) << "the loop joined the crack";
+  EXPECT_GT(s.ls.body(0)[s.grid.node(10, 10)], 0.0) << "the island is void now";
+  const double grown = polygon_area(*s.cracks()[0]) - area0;
+  EXPECT_GT(grown, 1.0 * kH * kH);
+  EXPECT_LT(grown, 1.56 * kH * kH);
+  const std::vector<double> U1 = s.mats[0].solver->vertices().U[0];
+  double gain = 0.0;
+  for (std::size_t p = 0; p < U0.size(); ++p)
+    if (U0[p] > 0.0) gain = std::max(gain, U1[p] / U0[p] - 1.0);
+  std::printf("sliver: grown %.3f h^2, largest density gain %.4f\n", grown / (kH * kH), gain);
+  EXPECT_GT(gain, 0.0);
+  EXPECT_LE(gain, 0.05 * (1 + 1e-12));
+  // Every bit of it placed: the budget's change is what was handed over.
+  const MaterialBudget after = budget_of(s.grid, s.mats[0], s.mats[0].phi, eps);
+  s.mats[0].solver->vertices().U[0] = U0;
+  const MaterialBudget before = budget_of(s.grid, s.mats[0], s.mats[0].phi, eps);
+  EXPECT_NEAR(after.mass - before.mass, cracks.totals().mass_handed, 1e-12 * before.mass);
+  EXPECT_EQ(cracks.totals().mass_unplaced, 0.0);
 }
 
 }  // namespace
