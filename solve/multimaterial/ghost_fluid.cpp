@@ -63,7 +63,8 @@ class GhostFluidCoupling final : public InterfaceCoupling {
 
  private:
   void fill_material(std::vector<Material>& mats, std::size_t k, CouplingCounts& n);
-  bool thin_void_ghost(const Material& m, int i, int j, double* out) const;
+  // 0: no thin void there; 1: the crack's faces apart (no traction); 2: in contact.
+  int thin_void_ghost(const Material& m, int i, int j, double contact_gap, double* out) const;
 
   Grid grid_;
   double band_cells_, friction_;
@@ -135,11 +136,14 @@ void GhostFluidCoupling::fill_material(std::vector<Material>& mats, std::size_t 
         if (m.solver->may_have_marched(i, j)) put(Ud);
         continue;
       }
-      if (thin_voids_ && thin_void_ghost(m, i, j, wg)) {
-        m.physics->to_conserved(wg, U);
-        put(U);
-        ++frees;
-        continue;
+      if (thin_voids_) {
+        const int thin = thin_void_ghost(m, i, j, contact_gap, wg);
+        if (thin > 0) {
+          m.physics->to_conserved(wg, U);
+          put(U);
+          (thin == 2 ? contacts : frees) += 1;
+          continue;
+        }
       }
       double nx = (m.phi[g.node(i + 1, j)] - m.phi[g.node(i - 1, j)]) / (2 * g.h(0));
       double ny = (m.phi[g.node(i, j + 1)] - m.phi[g.node(i, j - 1)]) / (2 * g.h(1));
@@ -244,35 +248,26 @@ void GhostFluidCoupling::fill_material(std::vector<Material>& mats, std::size_t 
 }
 
 // A ghost vertex with its own material on two opposite sides (i - 1 and i + 1, or j - 1 and
-// j + 1) lies in a void thinner than two cells: a crack that has just opened. No mirror
-// image serves both faces (a mirror of one face pushed the other: at spall-1d's first
-// crack the dormant state at rest that such vertices had taken threw the faces at +-400 m/s
-// off their speed). It takes the mean state of its neighbours inside with no traction
-// across the void, along the normal in which the level set falls off most steeply on
-// both sides (the most negative curvature of phi): neither face is held or pulled by it.
-bool GhostFluidCoupling::thin_void_ghost(const Material& m, int i, int j, double* out) const {
+// j + 1) lies in a void thinner than two cells: a crack that has just opened, or one whose
+// faces close again. No mirror image serves both faces (a mirror of one face pushed the
+// other: at spall-1d's first crack the dormant state at rest that such vertices had taken
+// threw the faces at +-400 m/s off their speed). It takes the mean state of its
+// neighbours inside, along the normal in which the level set falls off most steeply on
+// both sides (the most negative curvature of phi), with no traction across the void while
+// the crack is open. Where its faces have come within contact_gap of each other (or
+// crossed), the two sides' mean states meet in the contact problem of two bodies: in
+// compression the ghost carries its traction and velocity (the faces touch, they do not
+// pass through each other), in tension they separate again (never welded).
+int GhostFluidCoupling::thin_void_ghost(const Material& m, int i, int j, double contact_gap, double* out) const {
   const Grid& g = grid_;
   const auto& phi = m.phi;
   auto in = [&](int a, int b) { return phi[g.node(a, b)] < 0.0; };
   const bool across_x = i > 0 && i < g.cells[0] && in(i - 1, j) && in(i + 1, j);
   const bool across_y = j > 0 && j < g.cells[1] && in(i, j - 1) && in(i, j + 1);
-  if (!across_x && !across_y) return false;
+  if (!across_x && !across_y) return 0;
   const InterfacePhysics& A = *m.iface;
   const auto& V = m.solver->vertices();
   const int nc = A.components(), nw = A.primitives();
-  double mean[kMaxComponents] = {}, U[kMaxComponents], w[kMaxComponents];
-  int count = 0;
-  for (int b = std::max(j - 1, 0); b <= std::min(j + 1, g.cells[1]); ++b)
-    for (int a = std::max(i - 1, 0); a <= std::min(i + 1, g.cells[0]); ++a) {
-      if (!in(a, b)) continue;
-      const std::size_t q = g.node(a, b);
-      for (int c = 0; c < nc; ++c) U[c] = V.U[c][q];
-      m.physics->to_primitive(U, w);
-      for (int c = 0; c < nw; ++c) mean[c] += w[c];
-      ++count;
-    }
-  if (count == 0) return false;
-  for (int c = 0; c < nw; ++c) mean[c] /= count;
   const double p0 = phi[g.node(i, j)];
   const double hx = g.h(0), hy = g.h(1);
   const double pxx = (phi[g.node(i + 1, j)] - 2 * p0 + phi[g.node(i - 1, j)]) / (hx * hx);
@@ -287,9 +282,43 @@ bool GhostFluidCoupling::thin_void_ghost(const Material& m, int i, int j, double
   double nn = std::hypot(nx, ny);
   if (!(nn > 0.0)) nx = across_y ? 0.0 : 1.0, ny = across_y ? 1.0 : 0.0, nn = 1.0;
   nx /= nn, ny /= nn;
+  // The mean of the neighbours inside, and of each side's (behind and ahead along n).
+  double mean[kMaxComponents] = {}, side[2][kMaxComponents] = {}, U[kMaxComponents], w[kMaxComponents];
+  int count = 0, sides[2] = {0, 0};
+  for (int b = std::max(j - 1, 0); b <= std::min(j + 1, g.cells[1]); ++b)
+    for (int a = std::max(i - 1, 0); a <= std::min(i + 1, g.cells[0]); ++a) {
+      if (!in(a, b)) continue;
+      const std::size_t q = g.node(a, b);
+      for (int c = 0; c < nc; ++c) U[c] = V.U[c][q];
+      m.physics->to_primitive(U, w);
+      for (int c = 0; c < nw; ++c) mean[c] += w[c];
+      ++count;
+      const double along = (a - i) * hx * nx + (b - j) * hy * ny;
+      if (along == 0.0) continue;
+      const int k = along > 0.0;
+      for (int c = 0; c < nw; ++c) side[k][c] += w[c];
+      ++sides[k];
+    }
+  if (count == 0) return 0;
+  for (int c = 0; c < nw; ++c) mean[c] /= count;
   const double un = mean[1] * nx + mean[2] * ny, ut = -mean[1] * ny + mean[2] * nx;
+  // The opening between the faces along n, from the two neighbours across: each lies
+  // -phi inside its face, and they lie 2 h |n_axis| apart along n.
+  double opening = 1e300;
+  if (across_x) opening = std::min(opening, 2 * hx * std::fabs(nx) + phi[g.node(i - 1, j)] + phi[g.node(i + 1, j)]);
+  if (across_y) opening = std::min(opening, 2 * hy * std::fabs(ny) + phi[g.node(i, j - 1)] + phi[g.node(i, j + 1)]);
+  if (opening < contact_gap && sides[0] > 0 && sides[1] > 0) {
+    for (int k = 0; k < 2; ++k)
+      for (int c = 0; c < nw; ++c) side[k][c] /= sides[k];
+    // Side 0 behind the ghost along n, side 1 ahead: n points from 0 to 1.
+    const InterfaceState st = contact(A.face(side[0], nx, ny), A.face(side[1], nx, ny), friction_, true);
+    if (st.contact) {
+      A.with_traction(mean, nx, ny, st.u, ut, st.sigma, st.tau, out);
+      return 2;
+    }
+  }
   A.with_traction(mean, nx, ny, un, ut, 0.0, 0.0, out);
-  return true;
+  return 1;
 }
 
 }  // namespace

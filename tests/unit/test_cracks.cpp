@@ -14,6 +14,7 @@
 #include "solve/interfaces/crack_loops.hpp"
 #include "solve/interfaces/reseed.hpp"
 #include "solve/multimaterial/budgets.hpp"
+#include "solve/multimaterial/coupling.hpp"
 #include "solve/multimaterial/cracks.hpp"
 #include "solve/multimaterial/level_sets.hpp"
 #include "solve/multimaterial/material.hpp"
@@ -289,6 +290,56 @@ TEST(Cracks, ClosedFacesStayTwoFaces) {
     EXPECT_LT(s.ls.body(0)[s.grid.node(i, 9)], 0.0);
     EXPECT_LT(s.ls.body(0)[s.grid.node(i, 11)], 0.0);
   }
+}
+
+// The ghost state on a crack's line between two faces that move toward or away from each
+// other at 10 m/s, each side at rest in stress: the pressure the ghost carries.
+double crack_ghost_pressure(double half_opening, double v_closing, long& contacts) {
+  Plate s;
+  s.fronts.push_back(box_front(5 * kH, 10 * kH - half_opening, 15 * kH, 10 * kH + half_opening,
+                               "plate.crack000000", true));
+  s.ls.project(s.fronts, s.mats);
+  Material& m = s.mats[0];
+  auto& V = m.solver->vertices();
+  for (int j = 0; j <= s.grid.cells[1]; ++j)
+    for (int i = 0; i <= s.grid.cells[0]; ++i) {
+      std::vector<double> w = m.dormant, U(w.size());
+      w[2] = j > 10 ? -v_closing : v_closing;  // above moving down and below up: closing
+      m.physics->to_conserved(w.data(), U.data());
+      for (int c = 0; c < m.physics->components(); ++c) V.U[c][s.grid.node(i, j)] = U[std::size_t(c)];
+    }
+  auto coupling = make_coupling(s.scene, s.grid);
+  contacts = coupling->fill(s.mats).contact;
+  double U[kMaxComponents], w[kMaxComponents];
+  const std::size_t p = s.grid.node(10, 10);
+  EXPECT_GT(m.phi[p], 0.0) << "the vertex on the crack's line is a ghost";
+  for (int c = 0; c < m.physics->components(); ++c) U[c] = V.U[c][p];
+  m.physics->to_primitive(U, w);
+  EXPECT_NEAR(w[2], 0.0, 1e-9) << "the mean of the two sides' normal velocity";
+  return w[3];
+}
+
+// Crack faces that close again touch: within contact_gap (half a cell) the thin-void ghost
+// carries the contact's compression (rho c_L dv, here 10 m/s into Al 1100 at rest: 0.18
+// GPa), so the faces stop each other instead of passing through; pulled apart they
+// separate with no traction, and an open crack (a cell wide) carries none either way.
+TEST(Cracks, ClosingFacesTouchAndSeparateUnderTension) {
+  long contacts = 0;
+  const double closed = 0.05 * kH, open = 0.5 * kH;
+  const double p_closing = crack_ghost_pressure(closed, 10.0, contacts);
+  std::printf("closing crack: ghost pressure %.4g Pa, %ld contact ghosts\n", p_closing, contacts);
+  EXPECT_GT(contacts, 0);
+  // The acoustic contact of two equal sides: rho0 c_L v, Al 1100 (data/materials.toml:
+  // rho0 2770, c0 5386, G 27.1 GPa): c_L^2 = c0^2 + 4 G / (3 rho0), 1.796e8 Pa (the
+  // porosity xi0 = 1e-4 moves it by 1e-4).
+  const double rho0 = 2770.0, cL = std::sqrt(5386.0 * 5386.0 + 4.0 * 27.1e9 / (3.0 * rho0));
+  EXPECT_NEAR(p_closing, rho0 * cL * 10.0, 1e-3 * rho0 * cL * 10.0);
+  const double p_opening = crack_ghost_pressure(closed, -10.0, contacts);
+  EXPECT_EQ(contacts, 0);
+  EXPECT_NEAR(p_opening, 0.0, 1.0) << "separated: no traction";
+  const double p_open = crack_ghost_pressure(open, 10.0, contacts);
+  EXPECT_EQ(contacts, 0);
+  EXPECT_NEAR(p_open, 0.0, 1.0) << "a crack a cell wide: no contact yet";
 }
 
 }  // namespace
