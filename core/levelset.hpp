@@ -38,6 +38,10 @@ void nearest_marker_levelset(const Front& f, const Grid& g, std::vector<double>&
 double polygon_area(const Front& f);
 // Sum of link lengths (the axis closure of an ends_on_axis front not counted).
 double front_length(const Front& f);
+// Pairs of links of f that are not neighbours along it and cross properly (each link's
+// ends strictly on both sides of the other): 0 for a simple polygon, more for a front
+// folded over itself (a crack whose faces passed through each other, a tangle of loops).
+long self_crossings(const Front& f);
 // Sum over interior cells of H(-phi) h^2 with the smoothed Heaviside of half width
 // width_cells * h (0: sharp indicator).
 double levelset_area(const std::vector<double>& phi, const Grid& g,

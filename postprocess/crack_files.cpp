@@ -21,8 +21,8 @@ void CrackSeries::add(const RunState& s, const std::string& stem, std::vector<Pv
                     f.x[k], f.y[k]);
       markers_ << buf;
     }
-    std::snprintf(buf, sizeof buf, "%.17g,%s,%s,%zu,%.17g,%.17g,%.17g,%.17g\n", s.header.time, c.name.c_str(),
-                  c.body.c_str(), c.markers, c.length_m, c.opening_m, c.area_m2, c.nucleation_time_s);
+    std::snprintf(buf, sizeof buf, "%.17g,%s,%s,%zu,%.17g,%.17g,%.17g,%.17g,%ld\n", s.header.time, c.name.c_str(),
+                  c.body.c_str(), c.markers, c.length_m, c.opening_m, c.area_m2, c.nucleation_time_s, c.self_crossings);
     summary_ << buf;
   }
   // The pieces of every body (fragments.hpp): a scab, a plug, a fragment as it comes off
@@ -59,7 +59,7 @@ void CrackSeries::add(const RunState& s, const std::string& stem, std::vector<Pv
 void CrackSeries::write_tables(const std::string& out) const {
   write_text_atomic(out + "/cracks.csv", "time_s,crack,body,k,x_m,y_m\n" + markers_.str());
   write_text_atomic(out + "/crack_summary.csv",
-                    "time_s,crack,body,markers,length_m,opening_m,area_m2,nucleation_time_s\n" + summary_.str());
+                    "time_s,crack,body,markers,length_m,opening_m,area_m2,nucleation_time_s,self_crossings\n" + summary_.str());
   write_text_atomic(out + "/fragments.csv",
                     "time_s,body,piece,cells,mass_kg,centre_x_m,centre_y_m,u_m_s,v_m_s,kinetic_energy_J,lower_m,upper_m\n" +
                         fragments_.str());

@@ -54,6 +54,7 @@ CrackFigures crack_figures(const Front& f, const Grid& g) {
   c.length_m = 0.5 * perimeter;
   c.area_m2 = 0.5 * twice_area;
   c.opening_m = c.length_m > 0 ? c.area_m2 / c.length_m : 0.0;
+  c.self_crossings = crater::self_crossings(f);
   return c;
 }
 
@@ -71,6 +72,7 @@ Json cracks_json(const RunState& s) {
   const auto cracks = cracks_of(s);
   Json j = Json::object(), list = Json::array();
   double total = 0;
+  long crossings = 0;
   for (const auto& c : cracks) {
     Json one = Json::object();
     one["name"] = c.name;
@@ -81,12 +83,15 @@ Json cracks_json(const RunState& s) {
     one["opening_mm"] = 1e3 * c.opening_m;
     one["area_mm2"] = 1e6 * c.area_m2;
     one["nucleation_time_us"] = 1e6 * c.nucleation_time_s;  // null where unknown (NaN)
+    one["self_crossings"] = c.self_crossings;
     list.push(one);
     total += c.length_m;
+    crossings += c.self_crossings;
   }
   j["time_s"] = s.header.time;
   j["count"] = cracks.size();
   j["total_length_mm"] = 1e3 * total;
+  j["self_crossings"] = crossings;
   j["list"] = list;
   return j;
 }

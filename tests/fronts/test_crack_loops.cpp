@@ -439,3 +439,24 @@ TEST(CrackLoops, ShallowOverlapThroughOneLink) {
   EXPECT_GT(fill, -kSampling);
   EXPECT_LT(fill, 2 * 0.5 * link * sb);
 }
+
+TEST(CrackLoops, SelfCrossingsCountAFoldedLoop) {
+  // A simple loop: none. A thin crack (a 4 x 0.2 rectangle) whose upper face is pushed
+  // 0.3 through the lower one over its middle: the face crosses the other twice. A figure
+  // eight: once. Each against the brute-force count of every pair of links.
+  const Front circle = crack_loop("c", "p", 0, 0, 1, 0.05);
+  EXPECT_EQ(self_crossings(circle), 0);
+  Front folded;
+  folded.name = "f", folded.body = "p", folded.closed = true, folded.crack = true;
+  for (int k = 0; k <= 40; ++k) folded.x.push_back(-2 + 0.1 * k), folded.y.push_back(-0.1);
+  for (int k = 40; k >= 0; --k) {
+    const double x = -2 + 0.1 * k;
+    folded.x.push_back(x), folded.y.push_back(std::fabs(x) < 1 ? -0.2 : 0.1);
+  }
+  EXPECT_EQ(self_crossings(folded), 2);
+  EXPECT_EQ(self_crossings(folded), self_intersections(folded));
+  Front eight = folded;
+  eight.x = {1, 1, -1, -1}, eight.y = {1, -1, 1, -1};
+  EXPECT_EQ(self_crossings(eight), 1);
+  EXPECT_EQ(self_crossings(eight), self_intersections(eight));
+}

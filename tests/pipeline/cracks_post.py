@@ -104,6 +104,8 @@ assert min(float(r["x_m"]) for r in rows) < 0  # the markers beyond the axis, as
 summary_rows = list(csv.DictReader(open(os.path.join(post, "crack_summary.csv"))))
 assert [r["crack"] for r in summary_rows] == ["disk.crack0001"] * 2, summary_rows
 assert math.isclose(float(summary_rows[-1]["length_m"]), c["length_mm"] * 1e-3, rel_tol=1e-9), summary_rows[-1]
+assert [r["self_crossings"] for r in summary_rows] == ["0", "0"], summary_rows  # a simple loop
+assert c["self_crossings"] == 0, c
 
 import vtk  # noqa: E402
 
