@@ -12,7 +12,7 @@ crack of that time takes); draws DIR/paths_c<n>.png (the crack paths over the ou
 several times, one panel each) and DIR/paths.png (the final paths of every level over
 each other), measures each crack's bend (the largest distance of its markers from the
 chord between the ends of its centreline, in cells and mm; bend()) and writes DIR/summary.json and
-DIR/summary.md: per level the cracks (count, lengths, bend), the fragments and the
+DIR/summary.md: per level the cracks (count, lengths, bend, self-crossings), the fragments and the
 conservation errors.
 """
 import csv
@@ -121,13 +121,14 @@ def level_figures(post, n, mirror_x0):
         cracks.append({"name": c["name"], "length_mm": c["length_mm"], "opening_mm": c["opening_mm"],
                        "markers": c["markers"], "nucleation_time_us": c["nucleation_time_us"],
                        "chord_mm": L * 1e3, "bend_mm": b * 1e3, "bend_cells": b * 1e3 / h_mm,
-                       "band_mm": band * 1e3})
+                       "band_mm": band * 1e3, "self_crossings": c.get("self_crossings", 0)})
     cons = m["conservation"]
     frag = m["fragments"]
     return {
         "cells_per_mm": n, "cells": lv["cells"], "h_mm": h_mm, "steps": lv["steps"], "wall_s": lv["wall_s"],
         "time_us": m["cracks"]["time_s"] * 1e6 if m["cracks"]["time_s"] is not None else None,
         "crack_count": m["cracks"]["count"], "total_length_mm": m["cracks"]["total_length_mm"], "cracks": cracks,
+        "self_crossings": m["cracks"].get("self_crossings", 0),
         "fragments": {b: v["count"] for b, v in frag["per_body"].items()},
         "fragment_list": [{k: f[k] for k in ("body", "cells", "mass_kg", "u_m_s", "v_m_s") if k in f}
                           for f in frag["list"]],
@@ -210,14 +211,14 @@ def main():
     json.dump({"case": "crack-2d", "levels": rows}, open(os.path.join(out, "summary.json"), "w"), indent=1)
     with open(os.path.join(out, "summary.md"), "w") as f:
         f.write("| cells/mm | cells | steps | wall (s) | cracks | total length (mm) | longest: length, chord, bend (mm), bend (cells), band (mm) "
-                "| fragments | mass % | energy % | momentum y % |\n|---|---|---|---|---|---|---|---|---|---|---|\n")
+                "| self-crossings | fragments | mass % | energy % | momentum y % |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n")
         for r in rows:
             lg = max(r["cracks"], key=lambda c: c["length_mm"]) if r["cracks"] else None
-            f.write("| %d | %s | %d | %.1f | %d | %.3f | %s | %s | %.3f | %.2f | %.2f |\n" % (
+            f.write("| %d | %s | %d | %.1f | %d | %.3f | %s | %d | %s | %.3f | %.2f | %.2f |\n" % (
                 r["cells_per_mm"], "x".join(map(str, r["cells"])), r["steps"], r["wall_s"], r["crack_count"],
                 r["total_length_mm"],
                 "%.3f, %.3f, %.3f, %.1f, %.3f" % (lg["length_mm"], lg["chord_mm"], lg["bend_mm"], lg["bend_cells"],
-                                                 lg["band_mm"]) if lg else "-",
+                                                 lg["band_mm"]) if lg else "-", r["self_crossings"],
                 ", ".join("%s %d" % kv for kv in sorted(r["fragments"].items())), r["mass_pct"], r["energy_pct"],
                 r["momentum_y_pct"] or 0.0))
     print(open(os.path.join(out, "summary.md")).read(), end="")
