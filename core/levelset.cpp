@@ -44,18 +44,20 @@ int row_blocks(int rows) {
 
 // inside[c] = 1 where cell centre c is inside the closed outline (crossing parity along
 // each row, half-open rule so that a vertex on a row counts once).
-void inside_flags(const std::vector<double>& X, const std::vector<double>& Y, const Grid& g,
+void inside_flags(const std::vector<double>& X, const std::vector<double>& Y, const Grid& g, const CellWindow& w,
                   std::vector<char>& inside) {
-  const int nx = g.cell_nx(), ny = g.cell_ny();
+  const int nx = g.cell_nx();
   inside.assign(g.cell_count(), 0);
   const std::size_t n = X.size();
+  const int rows = w.j1 - w.j0 + 1;
   // Rows in blocks, one thread each: every block walks all links in order and keeps the
   // crossings of its own rows, so each row sees the same crossings in the same order as a
   // serial walk (the result does not depend on the thread count).
-  const int blocks = row_blocks(ny);
+  const int blocks = row_blocks(rows);
 #pragma omp parallel for schedule(dynamic, 1)
   for (int blk = 0; blk < blocks; ++blk) {
-    const int rlo = int(std::int64_t(ny) * blk / blocks), rhi = int(std::int64_t(ny) * (blk + 1) / blocks);
+    const int rlo = w.j0 + int(std::int64_t(rows) * blk / blocks);
+    const int rhi = w.j0 + int(std::int64_t(rows) * (blk + 1) / blocks);  // rows rlo .. rhi - 1
     std::vector<std::vector<double>> cross(std::size_t(rhi - rlo));
     for (std::size_t k = 0; k < n; ++k) {
       const std::size_t l = (k + 1) % n;
@@ -65,23 +67,23 @@ void inside_flags(const std::vector<double>& X, const std::vector<double>& Y, co
       // One row more on each side: a marker exactly at a row's height can round out of the
       // range, and a lost crossing flips the sign of the whole row. The half-open test
       // below decides each row exactly.
-      j0 = std::max({j0 - 1, -g.ghost, rlo - g.ghost});
-      j1 = std::min({j1 + 1, g.cells[1] + g.ghost - 1, rhi - 1 - g.ghost});
+      j0 = std::max({j0 - 1, -g.ghost, rlo});
+      j1 = std::min({j1 + 1, g.cells[1] + g.ghost - 1, rhi - 1});
       for (int j = j0; j <= j1; ++j) {
         const double y = g.yc(j);
         if ((ya <= y) == (yb <= y)) continue;
-        cross[std::size_t(j + g.ghost - rlo)].push_back(X[k] + (y - ya) * (X[l] - X[k]) / (yb - ya));
+        cross[std::size_t(j - rlo)].push_back(X[k] + (y - ya) * (X[l] - X[k]) / (yb - ya));
       }
     }
-    for (int jj = rlo; jj < rhi; ++jj) {
-      auto& c = cross[std::size_t(jj - rlo)];
+    for (int j = rlo; j < rhi; ++j) {
+      auto& c = cross[std::size_t(j - rlo)];
       if (c.empty()) continue;
       std::sort(c.begin(), c.end());
       std::size_t m = 0;
-      for (int ii = 0; ii < nx; ++ii) {
-        const double x = g.xc(ii - g.ghost);
+      for (int i = w.i0; i <= w.i1; ++i) {
+        const double x = g.xc(i);
         while (m < c.size() && c[m] < x) ++m;
-        inside[std::size_t(jj) * nx + ii] = static_cast<char>(m & 1);
+        inside[std::size_t(j + g.ghost) * nx + std::size_t(i + g.ghost)] = static_cast<char>(m & 1);
       }
     }
   }
@@ -129,8 +131,12 @@ void closed_outline(const Front& f, std::vector<double>& x, std::vector<double>&
   }
 }
 
-void signed_distance(const Front& f, const Grid& g, std::vector<double>& phi,
-                     double band_cells) {
+namespace {
+
+// signed_distance within the window w (see signed_distance_near): the cells of w get the
+// same values, bit for bit, whatever the window.
+void signed_distance_in(const Front& f, const Grid& g, std::vector<double>& phi, double band_cells,
+                        const CellWindow& w) {
   const double band = band_cells * g.hmin();
   std::vector<double> X, Y;
   const bool inside = has_inside(f);
@@ -146,11 +152,11 @@ void signed_distance(const Front& f, const Grid& g, std::vector<double>& phi,
   // Rows in blocks, one thread each, every block walking all links: a minimum does not
   // depend on the order it is taken in, so the result is the serial one bit for bit (the
   // level sets of the moved fronts were 10.8 % of a Taylor step at 40 x 104 on 2 threads).
-  const int rows = g.cell_ny(), blocks = row_blocks(rows);
+  const int rows = w.j1 - w.j0 + 1, blocks = row_blocks(rows);
 #pragma omp parallel for schedule(dynamic, 1)
   for (int blk = 0; blk < blocks; ++blk) {
-    const int rlo = int(std::int64_t(rows) * blk / blocks) - g.ghost;
-    const int rhi = int(std::int64_t(rows) * (blk + 1) / blocks) - 1 - g.ghost;
+    const int rlo = w.j0 + int(std::int64_t(rows) * blk / blocks);
+    const int rhi = w.j0 + int(std::int64_t(rows) * (blk + 1) / blocks) - 1;
     for (std::size_t k = 0; k < links; ++k) {
       const std::size_t l = (k + 1) % n;
       int i0, i1, j0, j1;
@@ -158,6 +164,7 @@ void signed_distance(const Front& f, const Grid& g, std::vector<double>& phi,
       j0 = std::max(j0, rlo), j1 = std::min(j1, rhi);
       if (j0 > j1) continue;
       centre_range(g, 0, std::min(X[k], X[l]) - band, std::max(X[k], X[l]) + band, i0, i1);
+      i0 = std::max(i0, w.i0), i1 = std::min(i1, w.i1);
       // seg_dist2 written out over a row with the link's constants hoisted, so that the
       // loop vectorises (the same operations in the same order: the same bits). As a
       // scalar loop this was 11 % of the plugging sketch's step at 0.5 mm.
@@ -188,6 +195,7 @@ void signed_distance(const Front& f, const Grid& g, std::vector<double>& phi,
     int i0, i1, j0, j1;
     centre_range(g, 0, X[0] - band, X[0] + band, i0, i1);
     centre_range(g, 1, Y[0] - band, Y[0] + band, j0, j1);
+    i0 = std::max(i0, w.i0), i1 = std::min(i1, w.i1), j0 = std::max(j0, w.j0), j1 = std::min(j1, w.j1);
     for (int j = j0; j <= j1; ++j)
       for (int i = i0; i <= i1; ++i) {
         double& c = d2[g.cell(i, j)];
@@ -196,12 +204,46 @@ void signed_distance(const Front& f, const Grid& g, std::vector<double>& phi,
   }
   phi.resize(g.cell_count());
   std::vector<char> in;
-  if (inside) inside_flags(X, Y, g, in);
+  if (inside) inside_flags(X, Y, g, w, in);
 #pragma omp parallel for schedule(static)
-  for (std::size_t c = 0; c < phi.size(); ++c) {
-    const double d = std::sqrt(d2[c]);
-    phi[c] = (inside && in[c]) ? -d : d;
+  for (int j = w.j0; j <= w.j1; ++j)
+    for (int i = w.i0; i <= w.i1; ++i) {
+      const std::size_t c = g.cell(i, j);
+      const double d = std::sqrt(d2[c]);
+      phi[c] = (inside && in[c]) ? -d : d;
+    }
+}
+
+CellWindow whole_grid(const Grid& g) {
+  return {-g.ghost, g.cells[0] + g.ghost - 1, -g.ghost, g.cells[1] + g.ghost - 1};
+}
+
+}  // namespace
+
+void signed_distance(const Front& f, const Grid& g, std::vector<double>& phi, double band_cells) {
+  signed_distance_in(f, g, phi, band_cells, whole_grid(g));
+}
+
+CellWindow signed_distance_near(const Front& f, const Grid& g, std::vector<double>& phi, double band_cells) {
+  CellWindow w;
+  if (f.size() == 0) {
+    phi.resize(g.cell_count());
+    return w;  // empty
   }
+  const double reach = band_cells * g.hmin() + g.hmin();
+  std::vector<double> X, Y;
+  if (has_inside(f)) closed_outline(f, X, Y);
+  else X = f.x, Y = f.y;
+  const auto [x0, x1] = std::minmax_element(X.begin(), X.end());
+  const auto [y0, y1] = std::minmax_element(Y.begin(), Y.end());
+  centre_range(g, 0, *x0 - reach, *x1 + reach, w.i0, w.i1);
+  centre_range(g, 1, *y0 - reach, *y1 + reach, w.j0, w.j1);
+  if (w.i0 > w.i1 || w.j0 > w.j1) {
+    phi.resize(g.cell_count());
+    return CellWindow{};
+  }
+  signed_distance_in(f, g, phi, band_cells, w);
+  return w;
 }
 
 void nearest_marker_levelset(const Front& f, const Grid& g, std::vector<double>& phi,
@@ -256,7 +298,7 @@ void nearest_marker_levelset(const Front& f, const Grid& g, std::vector<double>&
   }
   phi.resize(g.cell_count());
   std::vector<char> in;
-  if (inside) inside_flags(X, Y, g, in);
+  if (inside) inside_flags(X, Y, g, whole_grid(g), in);
   for (int j = -g.ghost; j < g.cells[1] + g.ghost; ++j)
     for (int i = -g.ghost; i < g.cells[0] + g.ghost; ++i) {
       const std::size_t c = g.cell(i, j);

@@ -27,6 +27,19 @@ double heaviside(double phi, double eps);
 void signed_distance(const Front& f, const Grid& g, std::vector<double>& phi,
                      double band_cells = kDefaultBandCells);
 
+// A block of cell indices, ghosts included: [i0, i1] x [j0, j1].
+struct CellWindow {
+  int i0 = 0, i1 = -1, j0 = 0, j1 = -1;
+};
+
+// signed_distance on the cells within band_cells * h (and a cell more) of the box of f's
+// markers only, the window it returns: phi is sized g.cell_count() and holds the values
+// of signed_distance there, nothing elsewhere (where those are +band_cells * h: outside
+// the box, and beyond the band). For a small front in a large grid, e.g. a crack (its
+// level set changes its body's only within that window), it costs the window, not the grid.
+CellWindow signed_distance_near(const Front& f, const Grid& g, std::vector<double>& phi,
+                                double band_cells = kDefaultBandCells);
+
 // The paper's projection (section 3.2): phi_A = n_B . (A - B), B the marker nearest to
 // A (searched within the band), n_B the unit outward normal at B (mean of the normals of
 // its two links). Outside the band +-band as above.

@@ -79,15 +79,21 @@ void LevelSets::project(const std::vector<Front>& fronts, std::vector<Material>&
       for (std::size_t b = 0; b < body_names_.size(); ++b)
         if (f.body == body_names_[b] && f.crack == (pass == 1)) {
           std::vector<double> phi;
-          if (f.crack)
-            signed_distance(f, vg, phi, band_cells_);
-          else
-            signed_distance(wall_extended(f, grid_, sides_, (grid_.ghost - 0.25) * grid_.hmin()), vg, phi, band_cells_);
           std::vector<double>& bp = body_phi_[b];
           if (f.crack) {
+            // Only near its box: beyond it the crack's -phi is -band, and the body's level set
+            // is no lower than that anywhere (its surfaces' distances are clamped at the band),
+            // so the maximum leaves it as it is (the level sets of the moved fronts were 29 % of
+            // the plugging step at 0.125 mm, the plate's cracks walking the whole grid).
+            const CellWindow w = signed_distance_near(f, vg, phi, band_cells_);
 #pragma omp parallel for schedule(static)
-            for (std::size_t p = 0; p < phi.size(); ++p) bp[p] = std::max(bp[p], -phi[p]);
+            for (int j = w.j0; j <= w.j1; ++j)
+              for (int i = w.i0; i <= w.i1; ++i) {
+                const std::size_t p = vg.cell(i, j);
+                bp[p] = std::max(bp[p], -phi[p]);
+              }
           } else {
+            signed_distance(wall_extended(f, grid_, sides_, (grid_.ghost - 0.25) * grid_.hmin()), vg, phi, band_cells_);
 #pragma omp parallel for schedule(static)
             for (std::size_t p = 0; p < phi.size(); ++p) bp[p] = std::min(bp[p], phi[p]);
           }

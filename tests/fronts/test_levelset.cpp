@@ -99,3 +99,34 @@ TEST(Levelset, OpenCrackHasNoInside) {
   for (double p : phi) EXPECT_GE(p, 0.0);
   EXPECT_NEAR(phi[g.cell(10, 10)], 0.025, 1e-12);
 }
+
+TEST(Levelset, NearWindowIsTheWholeGridsValuesAndHoldsTheFront) {
+  // A small loop in a large grid, and one that crosses the grid's edge: inside the window
+  // signed_distance_near gives signed_distance's values bit for bit; outside it those are
+  // all +band (beyond the band, outside the loop), so nothing is lost by skipping them.
+  const Grid g = unit_grid(128);
+  const double band = 4.0 * g.hmin();
+  for (const Front& f : {circle_front("c", 0.3, 0.6, 0.05, 0.25 * g.hmin()),
+                         circle_front("e", 0.98, 0.5, 0.1, 0.25 * g.hmin())}) {
+    std::vector<double> full, near;
+    signed_distance(f, g, full, 4.0);
+    const CellWindow w = signed_distance_near(f, g, near, 4.0);
+    ASSERT_LE(w.i0, w.i1);
+    ASSERT_LE(w.j0, w.j1);
+    EXPECT_LT((w.i1 - w.i0 + 1) * (w.j1 - w.j0 + 1), g.cell_nx() * g.cell_ny() / 4) << f.name;
+    long inside = 0, outside = 0;
+    for (int j = -g.ghost; j < g.cells[1] + g.ghost; ++j)
+      for (int i = -g.ghost; i < g.cells[0] + g.ghost; ++i) {
+        const std::size_t c = g.cell(i, j);
+        if (i >= w.i0 && i <= w.i1 && j >= w.j0 && j <= w.j1) {
+          EXPECT_EQ(near[c], full[c]) << f.name << " " << i << " " << j;
+          ++inside;
+        } else {
+          EXPECT_EQ(full[c], band) << f.name << " " << i << " " << j;
+          ++outside;
+        }
+      }
+    EXPECT_GT(inside, 0);
+    EXPECT_GT(outside, 0);
+  }
+}
