@@ -1,6 +1,7 @@
 #include "solve/multimaterial/level_sets.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "core/levelset.hpp"
 
@@ -93,9 +94,22 @@ void LevelSets::project(const std::vector<Front>& fronts, std::vector<Material>&
                 bp[p] = std::max(bp[p], -phi[p]);
               }
           } else {
-            signed_distance(wall_extended(f, grid_, sides_, (grid_.ghost - 0.25) * grid_.hmin()), vg, phi, band_cells_);
+            // A surface near its box likewise; beyond it signed_distance holds the band's
+            // distance, outside (the box holds the whole inside): the same value here.
+            const CellWindow w =
+                signed_distance_near(wall_extended(f, grid_, sides_, (grid_.ghost - 0.25) * grid_.hmin()), vg, phi, band_cells_);
+            const double band = band_cells_ * vg.hmin(), beyond = std::sqrt(band * band);
+            const int ni = vg.cell_nx();
 #pragma omp parallel for schedule(static)
-            for (std::size_t p = 0; p < phi.size(); ++p) bp[p] = std::min(bp[p], phi[p]);
+            for (int r = 0; r < vg.cell_ny(); ++r) {
+              const int j = r - vg.ghost;
+              const bool rows = j >= w.j0 && j <= w.j1;
+              for (int q = 0; q < ni; ++q) {
+                const int i = q - vg.ghost;
+                const std::size_t p = vg.cell(i, j);
+                bp[p] = std::min(bp[p], rows && i >= w.i0 && i <= w.i1 ? phi[p] : beyond);
+              }
+            }
           }
         }
   for (auto& m : mats) {
