@@ -133,19 +133,23 @@ void closed_outline(const Front& f, std::vector<double>& x, std::vector<double>&
 
 namespace {
 
-// signed_distance within the window w (see signed_distance_near): the cells of w get the
-// same values, bit for bit, whatever the window.
-void signed_distance_in(const Front& f, const Grid& g, std::vector<double>& phi, double band_cells,
-                        const CellWindow& w) {
-  const double band = band_cells * g.hmin();
-  std::vector<double> X, Y;
-  const bool inside = has_inside(f);
-  if (inside) {
+// The points the distance is taken to: a front with an inside as its closed outline
+// (closed_outline), an open one as its markers. Returns whether it has an inside.
+bool distance_points(const Front& f, std::vector<double>& X, std::vector<double>& Y) {
+  if (has_inside(f)) {
     closed_outline(f, X, Y);
-  } else {
-    X = f.x;
-    Y = f.y;
+    return true;
   }
+  X = f.x;
+  Y = f.y;
+  return false;
+}
+
+// signed_distance to the points X, Y (distance_points) within the window w (see
+// signed_distance_near): the cells of w get the same values, bit for bit, whatever the window.
+void signed_distance_in(const std::vector<double>& X, const std::vector<double>& Y, bool inside, const Grid& g,
+                        std::vector<double>& phi, double band_cells, const CellWindow& w) {
+  const double band = band_cells * g.hmin();
   std::vector<double> d2(g.cell_count(), band * band);
   const std::size_t n = X.size();
   const std::size_t links = inside ? n : (n ? n - 1 : 0);
@@ -221,28 +225,24 @@ CellWindow whole_grid(const Grid& g) {
 }  // namespace
 
 void signed_distance(const Front& f, const Grid& g, std::vector<double>& phi, double band_cells) {
-  signed_distance_in(f, g, phi, band_cells, whole_grid(g));
+  std::vector<double> X, Y;
+  const bool inside = distance_points(f, X, Y);
+  signed_distance_in(X, Y, inside, g, phi, band_cells, whole_grid(g));
 }
 
 CellWindow signed_distance_near(const Front& f, const Grid& g, std::vector<double>& phi, double band_cells) {
-  CellWindow w;
-  if (f.size() == 0) {
-    phi.resize(g.cell_count());
-    return w;  // empty
-  }
-  const double reach = band_cells * g.hmin() + g.hmin();
+  phi.resize(g.cell_count());
+  if (f.size() == 0) return {};  // an empty window
   std::vector<double> X, Y;
-  if (has_inside(f)) closed_outline(f, X, Y);
-  else X = f.x, Y = f.y;
+  const bool inside = distance_points(f, X, Y);
+  const double reach = band_cells * g.hmin() + g.hmin();
   const auto [x0, x1] = std::minmax_element(X.begin(), X.end());
   const auto [y0, y1] = std::minmax_element(Y.begin(), Y.end());
+  CellWindow w;
   centre_range(g, 0, *x0 - reach, *x1 + reach, w.i0, w.i1);
   centre_range(g, 1, *y0 - reach, *y1 + reach, w.j0, w.j1);
-  if (w.i0 > w.i1 || w.j0 > w.j1) {
-    phi.resize(g.cell_count());
-    return CellWindow{};
-  }
-  signed_distance_in(f, g, phi, band_cells, w);
+  if (w.i0 > w.i1 || w.j0 > w.j1) return {};  // the front lies beyond the grid's reach
+  signed_distance_in(X, Y, inside, g, phi, band_cells, w);
   return w;
 }
 
@@ -250,14 +250,8 @@ void nearest_marker_levelset(const Front& f, const Grid& g, std::vector<double>&
                              double band_cells) {
   const double band = band_cells * g.hmin();
   std::vector<double> X, Y;
-  const bool inside = has_inside(f);
+  const bool inside = distance_points(f, X, Y);
   const bool closed = inside;  // the outline of a body is closed
-  if (inside) {
-    closed_outline(f, X, Y);
-  } else {
-    X = f.x;
-    Y = f.y;
-  }
   const std::size_t n = X.size();
   // Unit normal at each marker: mean of the unit normals of its links.
   std::vector<double> nx(n, 0.0), ny(n, 0.0);

@@ -51,9 +51,9 @@ enum class LoopMerge { none, swallowed, joined, bridged };
 // Throws RunError naming both loops when their attribute names differ.
 LoopMerge merge_loops(const Front& a, const Front& b, double merge_distance, Front& out);
 
-// Merges pairs among `cracks` until no two loops lie within merge_distance of each other
-// (but pairs whose union would enclose a fragment, see merge_loops)
-// (bounding boxes filter the pairs first); returns the number of merges. A merged loop
+// Merges pairs among `cracks` until no two loops lie within merge_distance of each other,
+// but those whose union would enclose a fragment (see merge_loops; bounding boxes filter
+// the pairs first); returns the number of merges. A merged loop
 // takes the place and name of the earlier of the two, the later one is erased, the order
 // of the others is kept; the result depends on the input alone (bit for bit).
 int merge_all(std::vector<Front>& cracks, double merge_distance);
