@@ -443,21 +443,41 @@ class Solid final : public Physics {
                double dt) const override {
     if (!strength_) return;
     const int ixx = L_.sxx, iyy = L_.syy, ixy = L_.sxy;
-    for (int k = 0; k < n; ++k) {
-      const double sxx = U[ixx][k], syy = U[iyy][k], sxy = U[ixy][k];
-      const double se = equivalent_stress(sxx, syy, sxy);
-      if (!(se > 0.0)) continue;
-      YieldState st;
-      st.eps_p = L_.ep >= 0 ? U[L_.ep][k] : 0.0;
-      st.T = L_.T >= 0 ? U[L_.T][k] : k_.reference_T;
-      st.D = L_.D >= 0 ? U[L_.D][k] : 0.0;
-      if (strength_->uses_pressure()) {
-        double Uk[kMaxComponents] = {};
-        for (int c = 0; c < L_.n; ++c) Uk[c] = U[c][k];
-        st.p = local(Uk).p;  // the return does not change p (p does not depend on s)
-      }
-      const ReturnResult r = radial_return(se, k_.G, *strength_, st, dt);
-      if (!r.plastic) continue;
+    // A block at a time: the trial stresses and the yield state as arrays (the state's rows
+    // of U themselves where the layout has them), the block's returns in one call that a
+    // model may vectorise (Strength::return_block), then the plastic points updated.
+    constexpr int kB = 64;
+    double se[kB], zero[kB], room[kB], p[kB], dep[kB], scale[kB], yld[kB];
+    int plastic[kB];
+    for (int k = 0; k < kB; ++k) zero[k] = 0.0, room[k] = k_.reference_T, p[k] = 0.0;
+    for (int k0 = 0; k0 < n; k0 += kB) {
+      const int nb = n - k0 < kB ? n - k0 : kB;
+      const double *sx = U[ixx] + k0, *sy = U[iyy] + k0, *sxy_ = U[ixy] + k0;
+      for (int k = 0; k < nb; ++k) se[k] = equivalent_stress(sx[k], sy[k], sxy_[k]);
+      if (strength_->uses_pressure())
+        for (int k = 0; k < nb; ++k) {
+          double Uk[kMaxComponents] = {};
+          for (int c = 0; c < L_.n; ++c) Uk[c] = U[c][k0 + k];
+          p[k] = local(Uk).p;  // the return does not change p (p does not depend on s)
+        }
+      ReturnBlock b;
+      b.n = nb;
+      b.sigma_trial = se;
+      b.eps_p = L_.ep >= 0 ? U[L_.ep] + k0 : zero;
+      b.T = L_.T >= 0 ? U[L_.T] + k0 : room;
+      b.D = L_.D >= 0 ? U[L_.D] + k0 : zero;
+      b.p = p;
+      b.plastic = plastic, b.dep = dep, b.scale = scale, b.yield = yld;
+      strength_->return_block(b, k_.G, dt);
+      for (int j = 0; j < nb; ++j) {
+        if (!plastic[j] || !(se[j] > 0.0)) continue;
+        const int k = k0 + j;
+        const double sxx = U[ixx][k], syy = U[iyy][k], sxy = U[ixy][k];
+        YieldState st;
+        st.T = L_.T >= 0 ? U[L_.T][k] : k_.reference_T;
+        st.D = L_.D >= 0 ? U[L_.D][k] : 0.0;
+        ReturnResult r;
+        r.plastic = true, r.dep = dep[j], r.scale = scale[j], r.yield = yld[j];
       const double f = r.scale;
       U[ixx][k] = f * sxx, U[iyy][k] = f * syy, U[ixy][k] = f * sxy;
       if (k_.derivatives != ReturnDerivatives::keep) {
@@ -490,6 +510,7 @@ class Solid final : public Physics {
       if (L_.ep >= 0) U[L_.ep][k] += r.dep;
       if (L_.T >= 0 && k_.specific_heat > 0.0)
         U[L_.T][k] += k_.heat_fraction * r.yield * r.dep / (U[0][k] * k_.specific_heat);
+      }
     }
     if (voids_) grow_voids(n, U, dt);
   }

@@ -22,6 +22,7 @@
 
 #include "solve/materials/eos/eos_state.hpp"
 #include "solve/materials/layout.hpp"
+#include "solve/materials/row_clones.hpp"
 #include "solve/physics/physics.hpp"
 
 // The row functions are built for AVX-512, AVX2 and the baseline x86-64 (SSE2) and one is
@@ -33,12 +34,6 @@
 // with SSE2 only, 315 with the AVX2 clone, 274 with AVX-512; JH-2 621, 468, 432, 424. The
 // helpers below are inlined into each clone (always_inline), so that they are built for its
 // target too.
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
-#define CRATER_ROW_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
-#else
-#define CRATER_ROW_CLONES
-#endif
-#define CRATER_ROW_INLINE __attribute__((always_inline)) inline
 
 namespace crater::materials {
 

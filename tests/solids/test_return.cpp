@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <vector>
 
 #include "solve/materials/radial_return.hpp"
 #include "solve/materials/strength/johnson_cook.hpp"
@@ -89,6 +90,56 @@ TEST(RadialReturn, JohnsonCookOwnReturnMatchesTheBracketedIteration) {
   EXPECT_LE(most, 6);
   std::printf("%d returns: largest difference %.3g of sigma_trial / 3G, off the surface %.3g, at most %d iterations\n",
               cases, worst, off_surface, most);
+}
+
+// The vectorised block return (johnson_cook.cpp) against the point-by-point one, with
+// elastic points, melted points (k = 0: the point-by-point fallback) and trial stresses from
+// 1e-9 to 10 above the yield in one block of 1728 points per model and time step.
+TEST(RadialReturn, JohnsonCookBlockReturnIsThePointByPointOne) {
+  const double G = 28.6e9;
+  const JohnsonCook models[] = {
+      {{150e6, 170e6, 0.34, 0.015, 1.03, 1.0, 293, 923, 0}, JohnsonCook::Rate::power},
+      {{490e6, 807e6, 0.73, 0.0114, 0.94, 5e-4, 293, 1800, 1}, JohnsonCook::Rate::power},
+      {{90e6, 292e6, 0.31, 0.025, 1.09, 1.0, 293, 1356, 0}, JohnsonCook::Rate::log},
+      {{90e6, 292e6, 1.0, 0.0, 1.09, 1.0, 293, 1356, 0}, JohnsonCook::Rate::log}};
+  double worst = 0.0, worst_scale = 0.0;
+  int fallbacks = 0, plastic = 0;
+  for (const auto& m : models)
+    for (double dt : {0.0, 1e-10, 1e-8, 1e-6}) {
+      std::vector<double> sigma, ep, T, D, p;
+      for (double e : {0.0, 1e-4, 1e-2, 0.3})
+        for (double t : {293.0, 850.0, 2000.0})  // 2000 K: above both melt temperatures
+          for (double d : {0.0, 0.2, 1.0})
+            for (double over : {-0.5, 1e-9, 1e-6, 1e-3, 0.1, 1.0, 10.0, -1e-12}) {
+              const YieldState st{e, 0.0, t, d, 0.0};
+              const double y = m.yield(st);
+              sigma.push_back(y > 0.0 ? y * (1.0 + over) : 1e8 * (2.0 + over));
+              ep.push_back(e), T.push_back(t), D.push_back(d), p.push_back(0.0);
+            }
+      const int n = int(sigma.size());
+      std::vector<int> pl(n);
+      std::vector<double> dep(n), scale(n), yield(n);
+      ReturnBlock b;
+      b.n = n, b.sigma_trial = sigma.data(), b.eps_p = ep.data(), b.T = T.data(), b.D = D.data();
+      b.p = p.data(), b.plastic = pl.data(), b.dep = dep.data(), b.scale = scale.data(), b.yield = yield.data();
+      m.return_block(b, G, dt);
+      for (int k = 0; k < n; ++k) {
+        const YieldState st{ep[k], 0.0, T[k], D[k], 0.0};
+        const ReturnResult r = radial_return(sigma[k], G, m, st, dt);
+        ASSERT_EQ(pl[k], int(r.plastic)) << m.name() << " point " << k;
+        const double unit = sigma[k] / (3.0 * G);
+        EXPECT_NEAR(dep[k], r.dep, 1e-13 * unit) << m.name() << " point " << k << " dt " << dt;
+        EXPECT_NEAR(scale[k], r.scale, 1e-12) << m.name() << " point " << k << " dt " << dt;
+        EXPECT_NEAR(yield[k], r.yield, 1e-12 * sigma[k]) << m.name() << " point " << k;
+        worst = std::max(worst, std::fabs(dep[k] - r.dep) / unit);
+        worst_scale = std::max(worst_scale, std::fabs(scale[k] - r.scale));
+        plastic += r.plastic;
+        fallbacks += r.plastic && m.thermal_factor(T[k]) == 0.0;
+      }
+    }
+  EXPECT_GT(fallbacks, 0);  // the melted points went through the fallback
+  std::printf("%d plastic returns (%d melted): largest difference %.3g of sigma_trial / 3G, "
+              "%.3g in the scale\n", plastic, fallbacks, worst, worst_scale);
 }
 
 TEST(RadialReturn, SolidCorrectScalesTheDeviatorOntoTheSurface) {

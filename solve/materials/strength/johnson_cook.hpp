@@ -119,6 +119,8 @@ class JohnsonCook final : public Strength {
     d = bracketed_halley(fd, 0.0, sigma_trial / g3, x0, 1e-6, 100, &iterations);
     return true;
   }
+  // The return over a block of points, vectorised (johnson_cook.cpp).
+  void return_block(const ReturnBlock& b, double G, double dt) const override;
   bool uses_plastic_strain() const override { return true; }
   bool uses_temperature() const override { return p_.Tm < 1e299; }
   bool uses_rate() const override { return p_.c != 0.0; }

@@ -15,6 +15,18 @@ struct YieldState {
   double p = 0.0;  // pressure (compression positive), for the pressure-dependent models
 };
 
+// The radial return of n points at once (Strength::return_block): each point's equivalent
+// trial stress and the state its yield stress reads, as arrays; the results per point.
+struct ReturnBlock {
+  int n = 0;
+  const double* sigma_trial = nullptr;  // sigma_eq of the trial deviator, > 0
+  const double *eps_p = nullptr, *T = nullptr, *D = nullptr, *p = nullptr;
+  int* plastic = nullptr;  // 1 where the point returns, 0 where it stays elastic
+  double* dep = nullptr;   // plastic strain increment (0 where elastic)
+  double* scale = nullptr;  // k of s = k s_trial (1 where elastic)
+  double* yield = nullptr;  // the yield stress at the returned state (elastic: the static one)
+};
+
 class Strength {
  public:
   virtual ~Strength() = default;
@@ -40,6 +52,11 @@ class Strength {
                                  int& /*iterations*/) const {
     return false;
   }
+  // The radial return (radial_return.hpp) of a block of points with the rate d / dt. The
+  // default returns them one by one (radial_return); a model may override it with one that
+  // the compiler vectorises over the points (Johnson-Cook), the same returns to the
+  // iteration's tolerance.
+  virtual void return_block(const ReturnBlock& b, double G, double dt) const;
 };
 
 }  // namespace crater::materials

@@ -1,0 +1,10 @@
+#pragma once
+// The target clones of the per-point physics' loops over a row or a block of points
+// (solid_rows.hpp says why and what they measured): AVX-512, AVX2 and the baseline x86-64,
+// one chosen at load time, with the same results on each (no FMA contraction).
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
+#define CRATER_ROW_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
+#else
+#define CRATER_ROW_CLONES
+#endif
+#define CRATER_ROW_INLINE __attribute__((always_inline)) inline
