@@ -442,24 +442,28 @@ class Solid final : public Physics {
   void correct(int n, double* const* U, double* const* Ux, double* const* Uy,
                double dt) const override {
     if (!strength_) return;
-    const int ixx = L_.sxx, iyy = L_.syy, ixy = L_.sxy;
-    // A block at a time: the trial stresses and the yield state as arrays (the state's rows
-    // of U themselves where the layout has them), the block's returns in one call that a
-    // model may vectorise (Strength::return_block), then the plastic points updated.
+    // A block at a time, each stage a loop over the block's points: the trial stresses and
+    // the yield state as arrays (the state's rows of U themselves where the layout has
+    // them), the pressure where the model or the damage reads it (it does not depend on s,
+    // so the return leaves it), the returns in one call that a model may vectorise
+    // (Strength::return_block), the damage increments likewise, then the updates, where an
+    // elastic point's scale 1 and increment 0 leave its values as they are, bit for bit.
     constexpr int kB = 64;
     double se[kB], zero[kB], room[kB], p[kB], dep[kB], scale[kB], yld[kB];
     int plastic[kB];
     for (int k = 0; k < kB; ++k) zero[k] = 0.0, room[k] = k_.reference_T, p[k] = 0.0;
+    const bool pressure = strength_->uses_pressure() || damage_;
     for (int k0 = 0; k0 < n; k0 += kB) {
       const int nb = n - k0 < kB ? n - k0 : kB;
-      const double *sx = U[ixx] + k0, *sy = U[iyy] + k0, *sxy_ = U[ixy] + k0;
-      for (int k = 0; k < nb; ++k) se[k] = equivalent_stress(sx[k], sy[k], sxy_[k]);
-      if (strength_->uses_pressure())
-        for (int k = 0; k < nb; ++k) {
-          double Uk[kMaxComponents] = {};
-          for (int c = 0; c < L_.n; ++c) Uk[c] = U[c][k0 + k];
-          p[k] = local(Uk).p;  // the return does not change p (p does not depend on s)
-        }
+      double* sxx = U[L_.sxx] + k0;
+      double* syy = U[L_.syy] + k0;
+      double* sxy = U[L_.sxy] + k0;
+      for (int k = 0; k < nb; ++k) se[k] = equivalent_stress(sxx[k], syy[k], sxy[k]);
+      if (pressure) {
+        const double* Ub[kMaxComponents];
+        for (int c = 0; c < L_.n; ++c) Ub[c] = U[c] + k0;
+        rows().pressures(nb, Ub, p);
+      }
       ReturnBlock b;
       b.n = nb;
       b.sigma_trial = se;
@@ -469,47 +473,68 @@ class Solid final : public Physics {
       b.p = p;
       b.plastic = plastic, b.dep = dep, b.scale = scale, b.yield = yld;
       strength_->return_block(b, k_.G, dt);
-      for (int j = 0; j < nb; ++j) {
-        if (!plastic[j] || !(se[j] > 0.0)) continue;
-        const int k = k0 + j;
-        const double sxx = U[ixx][k], syy = U[iyy][k], sxy = U[ixy][k];
-        YieldState st;
-        st.T = L_.T >= 0 ? U[L_.T][k] : k_.reference_T;
-        st.D = L_.D >= 0 ? U[L_.D][k] : 0.0;
-        ReturnResult r;
-        r.plastic = true, r.dep = dep[j], r.scale = scale[j], r.yield = yld[j];
-      const double f = r.scale;
-      U[ixx][k] = f * sxx, U[iyy][k] = f * syy, U[ixy][k] = f * sxy;
+      int any = 0;
+      for (int k = 0; k < nb; ++k) {
+        // A trial stress of 0 or NaN is elastic (the return's !(se > 0)).
+        plastic[k] &= se[k] > 0.0;
+        if (!plastic[k]) dep[k] = 0.0, scale[k] = 1.0;
+        any |= plastic[k];
+      }
+      if (!any) continue;
       if (k_.derivatives != ReturnDerivatives::keep) {
         for (double* const* D : {Ux, Uy}) {
-          double dxx = D[ixx][k], dyy = D[iyy][k], dxy = D[ixy][k];
-          if (k_.derivatives == ReturnDerivatives::project) {
-            const double szz = -(sxx + syy), dzz = -(dxx + dyy);
-            const double ss = sxx * sxx + syy * syy + szz * szz + 2 * sxy * sxy;
-            const double sd = sxx * dxx + syy * dyy + szz * dzz + 2 * sxy * dxy;
-            const double w = sd / ss;
-            dxx -= w * sxx, dyy -= w * syy, dxy -= w * sxy;
+          double *dxx = D[L_.sxx] + k0, *dyy = D[L_.syy] + k0, *dxy = D[L_.sxy] + k0;
+          const bool project = k_.derivatives == ReturnDerivatives::project;
+          for (int k = 0; k < nb; ++k) {
+            if (!plastic[k]) continue;
+            double a = dxx[k], c = dyy[k], e = dxy[k];
+            if (project) {
+              const double szz = -(sxx[k] + syy[k]), dzz = -(a + c);
+              const double ss = sxx[k] * sxx[k] + syy[k] * syy[k] + szz * szz + 2 * sxy[k] * sxy[k];
+              const double sd = sxx[k] * a + syy[k] * c + szz * dzz + 2 * sxy[k] * e;
+              const double w = sd / ss;
+              a -= w * sxx[k], c -= w * syy[k], e -= w * sxy[k];
+            }
+            const double f = scale[k];
+            dxx[k] = f * a, dyy[k] = f * c, dxy[k] = f * e;
           }
-          D[ixx][k] = f * dxx, D[iyy][k] = f * dyy, D[ixy][k] = f * dxy;
         }
       }
-      if (damage_) {
-        // sigma* from the returned state: sigma_m = -p (p does not depend on s), sigma_eq =
-        // the returned yield stress; the rate is the return's d eps_p / dt.
-        double Uk[kMaxComponents] = {};  // zeroed: the compiler cannot see L_.n >= 7
-        for (int c = 0; c < L_.n; ++c) Uk[c] = U[c][k];
-        DamageState ds;
-        const double pk = local(Uk).p;
-        ds.triaxiality = r.yield > 0.0 ? -pk / r.yield : 0.0;
-        ds.p = pk;
-        ds.rate = dt > 0.0 ? r.dep / dt : 0.0;
-        ds.T = st.T;
-        const double Dn = st.D + damage_->increment(ds, r.dep);
-        U[L_.D][k] = Dn < damage_->critical() ? Dn : damage_->critical();
+      for (int k = 0; k < nb; ++k) {
+        const double f = scale[k];
+        sxx[k] *= f, syy[k] *= f, sxy[k] *= f;
       }
-      if (L_.ep >= 0) U[L_.ep][k] += r.dep;
-      if (L_.T >= 0 && k_.specific_heat > 0.0)
-        U[L_.T][k] += k_.heat_fraction * r.yield * r.dep / (U[0][k] * k_.specific_heat);
+      if (damage_) {
+        // sigma* from the returned state: sigma_m = -p, sigma_eq = the returned yield
+        // stress; the rate is the return's d eps_p / dt.
+        double tx[kB], rate[kB], inc[kB];
+        for (int k = 0; k < nb; ++k) {
+          tx[k] = yld[k] > 0.0 ? -p[k] / yld[k] : 0.0;
+          rate[k] = dt > 0.0 ? dep[k] / dt : 0.0;
+        }
+        DamageBlock db;
+        db.n = nb, db.triaxiality = tx, db.rate = rate, db.T = b.T, db.p = p, db.dep = dep;
+        db.increment = inc;
+        damage_->increment_block(db);
+        double* D = U[L_.D] + k0;
+        const double Dc = damage_->critical();
+        for (int k = 0; k < nb; ++k) {
+          if (!plastic[k]) continue;
+          const double Dn = D[k] + inc[k];
+          D[k] = Dn < Dc ? Dn : Dc;
+        }
+      }
+      if (L_.T >= 0 && k_.specific_heat > 0.0) {
+        // Before eps_p: b.T may be U's T row, b.eps_p its eps_p row (read by the damage).
+        double* T = U[L_.T] + k0;
+        const double* rho = U[0] + k0;
+        const double chi = k_.heat_fraction, cv = k_.specific_heat;
+        for (int k = 0; k < nb; ++k)
+          if (plastic[k]) T[k] += chi * yld[k] * dep[k] / (rho[k] * cv);
+      }
+      if (L_.ep >= 0) {
+        double* ep = U[L_.ep] + k0;
+        for (int k = 0; k < nb; ++k) ep[k] += dep[k];
       }
     }
     if (voids_) grow_voids(n, U, dt);

@@ -168,6 +168,18 @@ class SolidRows {
     }
   }
 
+  // The pressure (Solid::local's p, the porous one where the layout has xi) of n points.
+  CRATER_ROW_CLONES void pressures(int n, const double* const* Urow, double* p) const {
+    const int N = L_.n;
+    for (int k0 = 0; k0 < n; k0 += kBlock) {
+      Rows U;
+      for (int c = 0; c < N; ++c) U[c] = Urow[c] + k0;
+      Local l;
+      local(std::min(kBlock, n - k0), U, l);
+      for (int k = 0; k < l.n; ++k) p[k0 + k] = l.p[k];
+    }
+  }
+
   // Physics::first_inadmissible (Solid::admissible per point).
   CRATER_ROW_CLONES int first_inadmissible(int n, const double* const* Urow) const {
     const int N = L_.n;

@@ -3,7 +3,10 @@
 // stress, the failure flag, the advection sign of D, and the registry's layout and checks.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <vector>
 
 #include "core/errors.hpp"
 #include "helpers.hpp"
@@ -49,6 +52,37 @@ TEST(Damage, FractureStrainHandValues) {
   // The increment is D_C dep / p_f; none without plastic flow.
   EXPECT_NEAR(d.increment({1.0 / 3.0, 1000.0, 293.0}, 1e-3), 0.3e-3 / 1.220461117, 1e-13);
   EXPECT_EQ(d.increment({1.0 / 3.0, 1000.0, 293.0}, 0.0), 0.0);
+}
+
+// The vectorised block (cumulative.cpp) against increment() point by point: triaxialities
+// -3 .. 3, rates 0 .. 1e7 /s, temperatures below T0 to near melt, elastic points (dep 0), and
+// a p_f <= 0 (D5 < 0 near melt) that fails a point at once.
+TEST(Damage, CumulativeBlockIsThePointByPointIncrement) {
+  CumulativeDamageParams q = weldox_damage();
+  for (double D5 : {0.0, 0.5, -1.5}) {
+    q.D5 = D5;
+    const CumulativeDamage d(q);
+    std::vector<double> tx, rate, T, p, dep;
+    for (double t : {-3.0, -1.0, 0.0, 1.0 / 3.0, 1.0, 3.0})
+      for (double r : {0.0, 1e-3, 1.0, 1e3, 1e7})
+        for (double temp : {200.0, 293.0, 900.0, 1790.0})
+          for (double e : {0.0, 1e-9, 1e-3, 0.1}) {
+            tx.push_back(t), rate.push_back(r), T.push_back(temp), p.push_back(0.0), dep.push_back(e);
+          }
+    const int n = int(tx.size());
+    std::vector<double> inc(n);
+    DamageBlock b;
+    b.n = n, b.triaxiality = tx.data(), b.rate = rate.data(), b.T = T.data(), b.p = p.data();
+    b.dep = dep.data(), b.increment = inc.data();
+    d.increment_block(b);
+    double worst = 0.0;
+    for (int k = 0; k < n; ++k) {
+      const double ref = d.increment({tx[k], rate[k], T[k]}, dep[k]);
+      EXPECT_NEAR(inc[k], ref, 1e-14 * std::fabs(ref)) << "D5 " << D5 << " point " << k;
+      if (ref != 0.0) worst = std::max(worst, std::fabs(inc[k] - ref) / std::fabs(ref));
+    }
+    std::printf("D5 %g: %d points, largest relative difference %.3g\n", D5, n, worst);
+  }
 }
 
 // Uniaxial stress (s = sigma (2/3, -1/3, -1/3), p = -sigma/3, so sigma* = 1/3) driven at a

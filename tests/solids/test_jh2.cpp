@@ -3,7 +3,10 @@
 // the return of a glass point onto its intact surface at its own pressure.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <vector>
 #include <string>
 
 #include "core/errors.hpp"
@@ -91,6 +94,64 @@ TEST(Jh2, DamageAtHandValues) {
   s.p = -0.2e9;
   EXPECT_EQ(D.increment(s, 1e-9), 1.0);
   EXPECT_EQ(D.critical(), 1.0);
+}
+
+// The vectorised block return and damage (jh2.cpp) against the point-by-point ones: pressures
+// from tension beyond -T to 20 GPa, D 0 .. 1, rates through and below rate0 (dt 0 .. 1e-6),
+// trial stresses below and up to 10 times above the yield; and the capped surfaces, which
+// the block hands to the point-by-point return.
+TEST(Jh2, BlockReturnAndDamageAreThePointByPointOnes) {
+  const double G = 30.4e9;
+  Jh2Params capped = table3();
+  capped.intact_max = 0.9;
+  double worst = 0.0;
+  int plastic = 0;
+  for (const Jh2Params& q : {table3(), capped}) {
+    const Jh2 m(q);
+    for (double dt : {0.0, 1e-10, 1e-8, 1e-6}) {
+      std::vector<double> sigma, ep, T, D, p;
+      for (double pr : {-0.3e9, -0.1e9, 0.0, 0.5e9, 2.92e9, 20e9})
+        for (double d : {0.0, 0.4, 1.0})
+          for (double over : {-0.5, 1e-9, 1e-4, 1e-2, 1.0, 10.0}) {
+            const YieldState st{0.0, 0.0, 293.0, d, pr};
+            const double y = m.yield(st);
+            sigma.push_back(y > 0.0 ? y * (1.0 + over) : 1e8 * (1.0 + over));
+            ep.push_back(0.0), T.push_back(293.0), D.push_back(d), p.push_back(pr);
+          }
+      const int n = int(sigma.size());
+      std::vector<int> pl(n);
+      std::vector<double> dep(n), scale(n), yield(n);
+      ReturnBlock b;
+      b.n = n, b.sigma_trial = sigma.data(), b.eps_p = ep.data(), b.T = T.data(), b.D = D.data();
+      b.p = p.data(), b.plastic = pl.data(), b.dep = dep.data(), b.scale = scale.data(), b.yield = yield.data();
+      m.return_block(b, G, dt);
+      for (int k = 0; k < n; ++k) {
+        const ReturnResult r = radial_return(sigma[k], G, m, YieldState{0.0, 0.0, 293.0, D[k], p[k]}, dt);
+        ASSERT_EQ(pl[k], int(r.plastic)) << "point " << k << " dt " << dt;
+        const double unit = sigma[k] / (3.0 * G);
+        EXPECT_NEAR(dep[k], r.dep, 1e-12 * unit) << "point " << k << " dt " << dt;
+        EXPECT_NEAR(scale[k], r.scale, 1e-11) << "point " << k << " dt " << dt;
+        worst = std::max(worst, std::fabs(dep[k] - r.dep) / unit);
+        plastic += r.plastic;
+      }
+      // The damage increments of the same points with the returns' dep.
+      Jh2DamageParams dq;
+      dq.T = q.T, dq.p_hel = q.p_hel;
+      const Jh2Damage dmg(dq);
+      std::vector<double> inc(n), zero(n, 0.0);
+      DamageBlock db;
+      db.n = n, db.triaxiality = zero.data(), db.rate = zero.data(), db.T = T.data(), db.p = p.data();
+      db.dep = dep.data(), db.increment = inc.data();
+      dmg.increment_block(db);
+      for (int k = 0; k < n; ++k) {
+        DamageState s;
+        s.p = p[k];
+        const double ref = dmg.increment(s, dep[k]);
+        EXPECT_NEAR(inc[k], ref, 1e-14 * std::fabs(ref)) << "point " << k;
+      }
+    }
+  }
+  std::printf("%d plastic returns: largest difference %.3g of sigma_trial / 3G\n", plastic, worst);
 }
 
 // P_HEL from the HEL: the root of p_eos(mu) + (4/3) G ln(1 + mu) = HEL for the cubic EOS

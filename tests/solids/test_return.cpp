@@ -142,6 +142,40 @@ TEST(RadialReturn, JohnsonCookBlockReturnIsThePointByPointOne) {
               "%.3g in the scale\n", plastic, fallbacks, worst, worst_scale);
 }
 
+// The closed-form block returns (linear_return.cpp) are the point-by-point ones, bit for bit
+// (the same operations), elastic and plastic points together.
+TEST(RadialReturn, LinearBlockReturnsAreThePointByPointOnes) {
+  const double G = 80e9;
+  const PerfectlyPlastic pp(0.26e9);
+  const LinearHardening lh(1.9e9, LinearHardening::plastic_modulus(204e9, 15e9));
+  for (const Strength* m : {static_cast<const Strength*>(&pp), static_cast<const Strength*>(&lh)}) {
+    std::vector<double> sigma, ep, T, D, p;
+    for (double e : {0.0, 1e-3, 0.2})
+      for (double over : {-0.5, 0.0, 1e-9, 1e-3, 1.0, 100.0}) {
+        const YieldState st{e, 0.0, 293.0, 0.0, 0.0};
+        sigma.push_back(m->yield(st) * (1.0 + over));
+        ep.push_back(e), T.push_back(293.0), D.push_back(0.0), p.push_back(0.0);
+      }
+    const int n = int(sigma.size());
+    std::vector<int> pl(n);
+    std::vector<double> dep(n), scale(n), yield(n);
+    ReturnBlock b;
+    b.n = n, b.sigma_trial = sigma.data(), b.eps_p = ep.data(), b.T = T.data(), b.D = D.data();
+    b.p = p.data(), b.plastic = pl.data(), b.dep = dep.data(), b.scale = scale.data(), b.yield = yield.data();
+    m->return_block(b, G, 1e-8);
+    int plastic = 0;
+    for (int k = 0; k < n; ++k) {
+      const ReturnResult r = radial_return(sigma[k], G, *m, YieldState{ep[k], 0.0, 293.0, 0.0, 0.0}, 1e-8);
+      EXPECT_EQ(pl[k], int(r.plastic)) << m->name() << " point " << k;
+      EXPECT_EQ(dep[k], r.dep) << m->name() << " point " << k;
+      EXPECT_EQ(scale[k], r.scale) << m->name() << " point " << k;
+      EXPECT_EQ(yield[k], r.yield) << m->name() << " point " << k;
+      plastic += r.plastic;
+    }
+    EXPECT_EQ(plastic, 12) << m->name();  // 4 of the 6 trial stresses per eps_p are above the yield
+  }
+}
+
 TEST(RadialReturn, SolidCorrectScalesTheDeviatorOntoTheSurface) {
   PhysicsRequest req;
   req.plastic_strain = true;

@@ -44,6 +44,7 @@ class CumulativeDamage final : public Damage {
     return p_.critical * dep / pf;
   }
   double critical() const override { return p_.critical; }
+  void increment_block(const DamageBlock& b) const override;  // cumulative.cpp
   bool uses_temperature() const override { return p_.D5 != 0.0; }
 
  private:

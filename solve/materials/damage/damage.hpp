@@ -17,6 +17,14 @@ struct DamageState {
   double p = 0.0;            // pressure (compression positive)
 };
 
+// The damage increments of n points at once (Damage::increment_block): each point's state
+// and plastic strain increment as arrays (dep = 0 where a point stayed elastic).
+struct DamageBlock {
+  int n = 0;
+  const double *triaxiality = nullptr, *rate = nullptr, *T = nullptr, *p = nullptr, *dep = nullptr;
+  double* increment = nullptr;
+};
+
 class Damage {
  public:
   virtual ~Damage() = default;
@@ -25,6 +33,9 @@ class Damage {
   virtual double increment(const DamageState& s, double dep) const = 0;
   virtual double critical() const = 0;
   virtual bool uses_temperature() const { return false; }
+  // increment() of a block of points; the default calls it point by point, a model may
+  // override it with one that the compiler vectorises (cumulative.cpp).
+  virtual void increment_block(const DamageBlock& b) const;
 };
 
 }  // namespace crater::materials

@@ -32,6 +32,7 @@ class Jh2Damage final : public Damage {
     return ef > 0.0 ? dep / ef : 1.0;
   }
   double critical() const override { return 1.0; }
+  void increment_block(const DamageBlock& b) const override;  // strength/jh2.cpp
 
  private:
   Jh2DamageParams p_;

@@ -74,6 +74,9 @@ class Jh2 final : public Strength {
     return (si - s.D * (si - sf)) * p_.sigma_hel();
   }
 
+  // The return of a block, vectorised where the surfaces have no cap (jh2.cpp).
+  void return_block(const ReturnBlock& b, double G, double dt) const override;
+
   // P_HEL from the HEL along the uniaxial elastic path of a material with shear modulus G
   // and pressure p_eos(mu): the root of p_eos(mu) + (4/3) G ln(1 + mu) = HEL (bisection:
   // both terms rise with mu on the EOS's calibrated range).

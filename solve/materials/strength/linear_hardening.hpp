@@ -19,6 +19,8 @@ class LinearHardening final : public Strength {
     h = h_;
     return true;
   }
+  // The closed-form return of a block, vectorised (linear_return.cpp).
+  void return_block(const ReturnBlock& b, double G, double dt) const override;
   double modulus() const { return h_; }
 
  private:

@@ -16,6 +16,9 @@ class PerfectlyPlastic final : public Strength {
     return true;
   }
 
+  // The closed-form return of a block, vectorised (linear_return.cpp).
+  void return_block(const ReturnBlock& b, double G, double dt) const override;
+
  private:
   double Y_;
 };
