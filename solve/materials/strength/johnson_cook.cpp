@@ -5,10 +5,12 @@
 // selects instead of branches and core/vector_math.hpp's exp and log instead of glibc's,
 // so that each loop is built 8, 4 or 2 points wide (row_clones.hpp). The plastic points are
 // gathered first and iterate in lockstep: a point that has converged keeps its value while
-// the others finish (3-4 iterations on bench-solids' states, the same counts as the point
-// by point iteration). Points with k = (1 - beta D)(1 - T*^m) <= 0 (melted, or fully damaged
+// the others finish (the block takes its slowest point's count: the point-by-point iteration
+// takes 3-4 on bench-solids' states). Points with k = (1 - beta D)(1 - T*^m) <= 0 (melted, or fully damaged
 // with beta = 1), where the yield stress does not depend on d, go to the point-by-point
-// return. Measured (bench-solids, 1 thread, AMD EPYC Zen 5): JC+T 492 -> see johnson_cook.hpp.
+// return. Measured (bench-solids, 1 thread, AMD EPYC Zen 5, the build before and this one in
+// one run): JC+T 623 -> 360 ns per cell update (the Euler gas 82-84); the return's share of
+// the state's time 37 % (glibc's pow, exp, log and the iteration) -> 17 %.
 #include <algorithm>
 #include <cmath>
 
