@@ -548,16 +548,37 @@ class Solid final : public Physics {
   // (the same values: local() per evaluation was 22 % of bench-solids' VG-in-tension state).
   void grow_voids(int n, double* const* U, double dt) const {
     if (!(dt > 0.0)) return;
-    for (int k = 0; k < n; ++k) {
-      const double rho = U[0][k], ir = 1.0 / rho;
-      const double u = U[1][k] * ir, v = U[2][k] * ir;
-      const double eps = U[3][k] - 0.5 * (U[1][k] * u + U[2][k] * v);
-      auto sigma = [&](double x) {
-        const PorousPressure pp = porous_pressure(rho, eps, 1.0 - x);
-        return std::pair<double, double>(-pp.p, std::fabs(pp.p_xi));
-      };
-      U[L_.xi][k] = voids_->advance(U[L_.xi][k], dt, sigma);  // xi itself where nothing grows
+    // Most points grow nothing (compression, or tension below the threshold): a vectorised
+    // screen finds those where the growth law may act, and only they go through it (the
+    // same values: the others would leave it at its first rate, 0). bench-solids' VG state
+    // in compression: see README (Speed).
+    constexpr int kB = 64;
+    int cand[kB];
+    const VoidGrowthParams& vp = voids_->params();
+    for (int k0 = 0; k0 < n; k0 += kB) {
+      const int nb = n - k0 < kB ? n - k0 : kB;
+      if (vp.h == 0.0) {
+        const double* Ub[kMaxComponents];
+        for (int c = 0; c < L_.n; ++c) Ub[c] = U[c] + k0;
+        rows().growth_candidates(nb, Ub, vp.A, vp.xi0, vp.critical, cand);
+      } else {
+        for (int k = 0; k < nb; ++k) cand[k] = 1;
+      }
+      for (int j = 0; j < nb; ++j)
+        if (cand[j]) grow_point(k0 + j, U, dt);
     }
+  }
+
+  // One point's growth over dt (VoidGrowth::advance).
+  void grow_point(int k, double* const* U, double dt) const {
+    const double rho = U[0][k], ir = 1.0 / rho;
+    const double u = U[1][k] * ir, v = U[2][k] * ir;
+    const double eps = U[3][k] - 0.5 * (U[1][k] * u + U[2][k] * v);
+    auto sigma = [&](double x) {
+      const PorousPressure pp = porous_pressure(rho, eps, 1.0 - x);
+      return std::pair<double, double>(-pp.p, std::fabs(pp.p_xi));
+    };
+    U[L_.xi][k] = voids_->advance(U[L_.xi][k], dt, sigma);  // xi itself where nothing grows
   }
 
  private:

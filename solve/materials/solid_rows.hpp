@@ -20,6 +20,7 @@
 #include <cfloat>
 #include <cmath>
 
+#include "core/vector_math.hpp"
 #include "solve/materials/eos/eos_state.hpp"
 #include "solve/materials/layout.hpp"
 #include "solve/materials/row_clones.hpp"
@@ -177,6 +178,29 @@ class SolidRows {
       Local l;
       local(std::min(kBlock, n - k0), U, l);
       for (int k = 0; k < l.n; ++k) p[k0 + k] = l.p[k];
+    }
+  }
+
+  // Where the void growth may act (Solid::grow_voids): 1 at the points whose mean stress at
+  // max(xi, xi0) exceeds the growth threshold's part without the hardening, k (1 - xi) A
+  // ln(1/xi) (void_growth.cpp's rate: below it nothing grows), less a margin of 1e-12 of
+  // it, and xi is below the critical porosity; 0 where no growth is certain. The margin
+  // covers vector_math's log against glibc's (1 ulp): the points near the threshold are
+  // decided by the growth law itself. Only for a growth law without the hardening modulus h.
+  CRATER_ROW_CLONES void growth_candidates(int n, const double* const* Urow, double A, double xi0,
+                                           double critical, int* cand) const {
+    const double kk = 4.0 * std::sqrt(3.0) / 9.0;
+    const double *U0 = Urow[0], *U1 = Urow[1], *U2 = Urow[2], *U3 = Urow[3], *X = Urow[L_.xi];
+#pragma omp simd
+    for (int k = 0; k < n; ++k) {
+      const double rho = U0[k], ir = 1.0 / rho;
+      const double u = U1[k] * ir, v = U2[k] * ir;
+      const double eps = U3[k] - 0.5 * (U1[k] * u + U2[k] * v);
+      const double x0 = X[k] > xi0 ? X[k] : xi0, a = 1.0 - x0;
+      const EosValue e = eos_.eval(rho / a, eps / a);
+      const double sigma = -(a * e.p);
+      const double lower = kk * (1.0 - x0) * A * -vmath::log(x0);
+      cand[k] = (x0 < critical) & (sigma > lower - 1e-12 * std::fabs(lower));
     }
   }
 
