@@ -42,12 +42,17 @@ int row_blocks(int rows) {
   return std::max(1, std::min(4 * threads, rows / 8));
 }
 
-// inside[c] = 1 where cell centre c is inside the closed outline (crossing parity along
-// each row, half-open rule so that a vertex on a row counts once).
+// The index of cell (i, j) in an array over the window w, row-major.
+inline std::size_t window_index(const CellWindow& w, int i, int j) {
+  return std::size_t(j - w.j0) * std::size_t(w.i1 - w.i0 + 1) + std::size_t(i - w.i0);
+}
+
+// inside[window_index(w, i, j)] = 1 where the centre of cell (i, j) of the window w is inside
+// the closed outline (crossing parity along each row, half-open rule so that a vertex on a
+// row counts once). Over the window only: a crack's is a few cells of the grid.
 void inside_flags(const std::vector<double>& X, const std::vector<double>& Y, const Grid& g, const CellWindow& w,
                   std::vector<char>& inside) {
-  const int nx = g.cell_nx();
-  inside.assign(g.cell_count(), 0);
+  inside.assign(std::size_t(w.i1 - w.i0 + 1) * std::size_t(w.j1 - w.j0 + 1), 0);
   const std::size_t n = X.size();
   const int rows = w.j1 - w.j0 + 1;
   // Rows in blocks, one thread each: every block walks all links in order and keeps the
@@ -83,7 +88,7 @@ void inside_flags(const std::vector<double>& X, const std::vector<double>& Y, co
       for (int i = w.i0; i <= w.i1; ++i) {
         const double x = g.xc(i);
         while (m < c.size() && c[m] < x) ++m;
-        inside[std::size_t(j + g.ghost) * nx + std::size_t(i + g.ghost)] = static_cast<char>(m & 1);
+        inside[window_index(w, i, j)] = static_cast<char>(m & 1);
       }
     }
   }
@@ -150,7 +155,12 @@ bool distance_points(const Front& f, std::vector<double>& X, std::vector<double>
 void signed_distance_in(const std::vector<double>& X, const std::vector<double>& Y, bool inside, const Grid& g,
                         std::vector<double>& phi, double band_cells, const CellWindow& w) {
   const double band = band_cells * g.hmin();
-  std::vector<double> d2(g.cell_count(), band * band);
+  // The squared distances over the window only (window_index), as the inside flags: a
+  // crack's window is a few cells. 200 loops of 8 markers on the 320 x 952 grid of the
+  // plugging case at 0.125 mm, one thread: 24.4 ms per pass with grid-sized arrays per
+  // front, 9.7 with these windowed, 2.3 with the caller's phi reused too (level_sets.cpp).
+  std::vector<double> d2(std::size_t(w.i1 - w.i0 + 1) * std::size_t(w.j1 - w.j0 + 1), band * band);
+  auto d2_at = [&](int i, int j) -> double& { return d2[window_index(w, i, j)]; };
   const std::size_t n = X.size();
   const std::size_t links = inside ? n : (n ? n - 1 : 0);
   // Rows in blocks, one thread each, every block walking all links: a minimum does not
@@ -169,20 +179,23 @@ void signed_distance_in(const std::vector<double>& X, const std::vector<double>&
       if (j0 > j1) continue;
       centre_range(g, 0, std::min(X[k], X[l]) - band, std::max(X[k], X[l]) + band, i0, i1);
       i0 = std::max(i0, w.i0), i1 = std::min(i1, w.i1);
+      if (i0 > i1) continue;
       // seg_dist2 written out over a row with the link's constants hoisted, so that the
       // loop vectorises (the same operations in the same order: the same bits). As a
-      // scalar loop this was 11 % of the plugging sketch's step at 0.5 mm.
+      // scalar loop this was 11 % of the plugging sketch's step at 0.5 mm. (Cutting each
+      // row to the cells within the band of the link, a disk's chord instead of the box's
+      // width, made bench-fronts' projection 2 times slower: the chord's square root and
+      // range per row cost more than the 20 % of cells it skips.)
       const double ax = X[k], ay = Y[k], ex = X[l] - ax, ey = Y[l] - ay;
       const double ee = ex * ex + ey * ey;
       const double x0 = g.lower[0], hx = g.h(0);
       for (int j = j0; j <= j1; ++j) {
-        const double wy = g.yc(j) - ay;
-        double* row = d2.data() + g.cell(0, j);
+        const double yc = g.yc(j), wy = yc - ay;
         if (!(ee > 0)) {
-          for (int i = i0; i <= i1; ++i)
-            row[i] = std::min(row[i], seg_dist2(g.xc(i), g.yc(j), ax, ay, ax, ay));
+          for (int i = i0; i <= i1; ++i) d2_at(i, j) = std::min(d2_at(i, j), seg_dist2(g.xc(i), yc, ax, ay, ax, ay));
           continue;
         }
+        double* row = &d2_at(i0, j);  // row[i - i0]
 #pragma omp simd
         for (int i = i0; i <= i1; ++i) {
           const double wx = (x0 + (i + 0.5) * hx) - ax;
@@ -190,7 +203,8 @@ void signed_distance_in(const std::vector<double>& X, const std::vector<double>&
           t = std::min(std::max(t, 0.0), 1.0);  // the clamp of seg_dist2
           const double dx = wx - t * ex, dy = wy - t * ey;
           const double q = dx * dx + dy * dy;
-          row[i] = q < row[i] ? q : row[i];  // std::min(row[i], q)
+          double& r = row[i - i0];
+          r = q < r ? q : r;  // std::min(r, q)
         }
       }
     }
@@ -202,7 +216,7 @@ void signed_distance_in(const std::vector<double>& X, const std::vector<double>&
     i0 = std::max(i0, w.i0), i1 = std::min(i1, w.i1), j0 = std::max(j0, w.j0), j1 = std::min(j1, w.j1);
     for (int j = j0; j <= j1; ++j)
       for (int i = i0; i <= i1; ++i) {
-        double& c = d2[g.cell(i, j)];
+        double& c = d2_at(i, j);
         c = std::min(c, seg_dist2(g.xc(i), g.yc(j), X[0], Y[0], X[0], Y[0]));
       }
   }
@@ -210,12 +224,13 @@ void signed_distance_in(const std::vector<double>& X, const std::vector<double>&
   std::vector<char> in;
   if (inside) inside_flags(X, Y, g, w, in);
 #pragma omp parallel for schedule(static)
-  for (int j = w.j0; j <= w.j1; ++j)
+  for (int j = w.j0; j <= w.j1; ++j) {
     for (int i = w.i0; i <= w.i1; ++i) {
       const std::size_t c = g.cell(i, j);
-      const double d = std::sqrt(d2[c]);
-      phi[c] = (inside && in[c]) ? -d : d;
+      const double d = std::sqrt(d2_at(i, j));
+      phi[c] = (inside && in[window_index(w, i, j)]) ? -d : d;
     }
+  }
 }
 
 CellWindow whole_grid(const Grid& g) {
@@ -292,7 +307,8 @@ void nearest_marker_levelset(const Front& f, const Grid& g, std::vector<double>&
   }
   phi.resize(g.cell_count());
   std::vector<char> in;
-  if (inside) inside_flags(X, Y, g, whole_grid(g), in);
+  const CellWindow all = whole_grid(g);
+  if (inside) inside_flags(X, Y, g, all, in);
   for (int j = -g.ghost; j < g.cells[1] + g.ghost; ++j)
     for (int i = -g.ghost; i < g.cells[0] + g.ghost; ++i) {
       const std::size_t c = g.cell(i, j);
@@ -302,7 +318,7 @@ void nearest_marker_levelset(const Front& f, const Grid& g, std::vector<double>&
       } else if (k >= 0) {
         phi[c] = std::sqrt(d2[c]);
       } else {
-        phi[c] = (inside && in[c]) ? -band : band;
+        phi[c] = (inside && in[window_index(all, i, j)]) ? -band : band;
       }
     }
 }

@@ -75,11 +75,13 @@ void LevelSets::project(const std::vector<Front>& fronts, std::vector<Material>&
 #pragma omp parallel for schedule(static) if (nodes >= kThreadedVertices)
     for (std::ptrdiff_t p = 0; p < nodes; ++p) phi[std::size_t(p)] = 1e30;
   }
+  // One front's signed distance, held over the fronts: each writes and is read in its own
+  // window only, so the grid-sized array is allocated and zeroed once, not once per front.
+  std::vector<double> phi;
   for (int pass = 0; pass < 2; ++pass)  // the surfaces, then the cracks cut out of them
     for (const auto& f : fronts)
       for (std::size_t b = 0; b < body_names_.size(); ++b)
         if (f.body == body_names_[b] && f.crack == (pass == 1)) {
-          std::vector<double> phi;
           std::vector<double>& bp = body_phi_[b];
           if (f.crack) {
             // Only near its box: beyond it the crack's -phi is -band, and the body's level set

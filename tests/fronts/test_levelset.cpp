@@ -108,7 +108,7 @@ TEST(Levelset, NearWindowIsTheWholeGridsValuesAndHoldsTheFront) {
   const double band = 4.0 * g.hmin();
   for (const Front& f : {circle_front("c", 0.3, 0.6, 0.05, 0.25 * g.hmin()),
                          circle_front("e", 0.98, 0.5, 0.1, 0.25 * g.hmin())}) {
-    std::vector<double> full, near;
+    std::vector<double> full, near(g.cell_count(), -7.0);  // a reused array: old values everywhere
     signed_distance(f, g, full, 4.0);
     const CellWindow w = signed_distance_near(f, g, near, 4.0);
     ASSERT_LE(w.i0, w.i1);
