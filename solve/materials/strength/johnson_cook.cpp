@@ -101,33 +101,53 @@ CRATER_ROW_INLINE void lockstep(const JohnsonCookParams& p_, int np, const doubl
   }
 }
 
+// The static yield stress and k = (1 - beta D)(1 - T*^m) of nb points, the plastic flag and
+// the elastic results; hot: some point has T > T0 (else T* <= 0 and the thermal factor is
+// 1), strained: some has eps_p > 0 (else the hardening is A): the same values either way.
+template <bool hot, bool strained>
+CRATER_ROW_INLINE void static_yield(const JohnsonCookParams& p_, int nb, const double* st, const double* ep,
+                                    const double* T, const double* D, double* kf, int* plastic, double* dep,
+                                    double* scale, double* yield) {
+  const double A = p_.A, B = p_.B, n = p_.n, m = p_.m, beta = p_.beta;
+  const double T0 = p_.T0, dT = p_.Tm - p_.T0;
+#pragma omp simd
+  for (int k = 0; k < nb; ++k) {
+    double th = 1.0, hard = A;
+    if constexpr (hot) {
+      const double ts = (T[k] - T0) / dT;
+      th = ts <= 0.0 ? 1.0 : ts >= 1.0 ? 0.0 : 1.0 - vmath::pow_pos(ts, m);
+    }
+    if constexpr (strained) hard = A + B * (ep[k] > 0.0 ? vmath::pow_pos(ep[k], n) : 0.0);
+    const double dmg = 1.0 - beta * D[k];
+    kf[k] = dmg * th;
+    const double ys = dmg * hard * th;
+    plastic[k] = st[k] > ys;
+    dep[k] = 0.0, scale[k] = 1.0, yield[k] = ys;
+  }
+}
+
 // The block's returns except at the points with k <= 0, whose plastic flag is set to -1.
 // (A free function: GCC's target clones cannot be virtual.)
 CRATER_ROW_CLONES void return_points(const JohnsonCookParams& p_, bool log_form, const ReturnBlock& b,
                                      double G, double dt) {
-  const double A = p_.A, B = p_.B, n = p_.n, c = p_.c, m = p_.m, beta = p_.beta;
-  const double T0 = p_.T0, dT = p_.Tm - p_.T0;
-  const double g3 = 3.0 * G;
-  const bool rated = dt > 0.0 && c != 0.0;
+  const double T0 = p_.T0, g3 = 3.0 * G;
+  const bool rated = dt > 0.0 && p_.c != 0.0;
   for (int k0 = 0; k0 < b.n; k0 += kBlock) {
     const int nb = std::min(kBlock, b.n - k0);
     const double *st = b.sigma_trial + k0, *ep = b.eps_p + k0, *T = b.T + k0, *D = b.D + k0;
     int* plastic = b.plastic + k0;
     double *dep = b.dep + k0, *scale = b.scale + k0, *yield = b.yield + k0;
-    // The static yield stress (rate 0: the rate term is 1 in both forms) and k.
+    // The static yield stress (rate 0: the rate term is 1 in both forms) and k, with the
+    // powers only where the block has a point that needs them (a block at room temperature
+    // or without plastic strain, most of a plate, has factors 1 and A exactly).
     double kf[kBlock];
-#pragma omp simd
-    for (int k = 0; k < nb; ++k) {
-      const double ts = (T[k] - T0) / dT;
-      const double th = ts <= 0.0 ? 1.0 : ts >= 1.0 ? 0.0 : 1.0 - vmath::pow_pos(ts, m);
-      const double hard = A + B * (ep[k] > 0.0 ? vmath::pow_pos(ep[k], n) : 0.0);
-      const double dmg = 1.0 - beta * D[k];
-      kf[k] = dmg * th;
-      const double ys = dmg * hard * th;
-      const int pl = st[k] > ys;
-      plastic[k] = pl;
-      dep[k] = 0.0, scale[k] = 1.0, yield[k] = ys;
-    }
+    int hot = 0, strained = 0;
+#pragma omp simd reduction(| : hot, strained)
+    for (int k = 0; k < nb; ++k) hot |= T[k] > T0, strained |= ep[k] > 0.0;
+    if (hot && strained) static_yield<true, true>(p_, nb, st, ep, T, D, kf, plastic, dep, scale, yield);
+    else if (hot) static_yield<true, false>(p_, nb, st, ep, T, D, kf, plastic, dep, scale, yield);
+    else if (strained) static_yield<false, true>(p_, nb, st, ep, T, D, kf, plastic, dep, scale, yield);
+    else static_yield<false, false>(p_, nb, st, ep, T, D, kf, plastic, dep, scale, yield);
     // The plastic points with k > 0, gathered.
     int idx[kBlock], np = 0, rest[kBlock], nr = 0;
     for (int k = 0; k < nb; ++k) {
