@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "solve/cese/solver.hpp"
+#include "solve/cese/row_kernels.hpp"
 #include "solve/cese/weighting.hpp"
 
 namespace crater::cese {
@@ -168,21 +169,10 @@ void Solver::march_rows(const Level& src, Level& dst, bool to_cells, double dt,
     physics_->point_terms(row, t, setting);
     const double cx = dt / (4 * dx), cy = dt / (4 * dy), q = dt / 4;
     const double c3x = dt * dy / (16 * dx), c3y = dt * dx / (16 * dy);
-    for (int c = 0; c < nc; ++c) {
-      const double *u = U[c], *ux = Ux[c], *uy = Uy[c], *ut = o[0][c];
-      const double *F = o[1][c], *G = o[2][c], *AUy = o[3][c], *BUx = o[4][c];
-      const double *AUt = o[5][c], *BUt = o[6][c];
-      double *up = at(kUp, c), *q0 = at(kQ0, c), *a1 = at(kA1, c);
-      double *a2 = at(kA2, c), *a3 = at(kA3, c);
-#pragma omp simd
-      for (int k = 0; k < n; ++k) {
-        up[k] = u[k] + 0.5 * dt * ut[k];
-        q0[k] = 0.25 * u[k];
-        a1[k] = (dx / 16) * ux[k] + cx * (F[k] + q * AUt[k]);
-        a2[k] = (dy / 16) * uy[k] + cy * (G[k] + q * BUt[k]);
-        a3[k] = c3x * AUy[k] + c3y * BUx[k];
-      }
-    }
+    const kernels::CoefficientConstants kc{0.5 * dt, dx / 16, dy / 16, cx, cy, q, c3x, c3y};
+    for (int c = 0; c < nc; ++c)
+      kernels::coefficients(n, U[c], Ux[c], Uy[c], o[0][c], o[1][c], o[2][c], o[3][c], o[4][c], o[5][c], o[6][c],
+                            at(kUp, c), at(kQ0, c), at(kA1, c), at(kA2, c), at(kA3, c), kc);
     if (reduced) {
       // Reduced SEs (positivity fallback): constant in space and time, U_t = 0.
       const char* flag = reduced->data() + p0;
@@ -213,6 +203,11 @@ void Solver::march_rows(const Level& src, Level& dst, bool to_cells, double dt,
         const double *AUt = o[5][c], *BUt = o[6][c];
         double* P0[2] = {at(kP0m, c), at(kP0p, c)};
         double* P1[2] = {at(kP1m, c), at(kP1p, c)};
+        if (!flag) {
+          kernels::content_parts(n, xs, u, ux, uy, F, G, AUy, BUx, AUt, BUt, P0[0], P0[1], P1[0], P1[1],
+                                 kernels::ContentConstants{dx, dy, q, e1, e2, k48});
+          continue;
+        }
         for (int k = 0; k < n; ++k) {
           const bool red = flag && flag[k];  // reduced SE: constant, U_t = 0
           const double xq = xs[k];
@@ -238,8 +233,7 @@ void Solver::march_rows(const Level& src, Level& dst, bool to_cells, double dt,
       for (int c = 0; c < nc; ++c) {
         double* w = sat(6, c);
         const double *u = U[c], *ux = Ux[c], *uy = Uy[c], *ut = at(kUt, c);
-        for (int k = 0; k < n; ++k)
-          w[k] = u[k] - sx * (dx / 4) * ux[k] - sy * (dy / 4) * uy[k] + q * ut[k];
+        kernels::expand(n, u, ux, uy, ut, sx * (dx / 4), sy * (dy / 4), q, w);
         Us[c] = w;
         S[c] = at(kS0 + s, c);
       }
@@ -331,11 +325,14 @@ void Solver::march_rows(const Level& src, Level& dst, bool to_cells, double dt,
         const double *s01 = T.at(kS2, c), *s11 = T.at(kS3, c);
         const double w = dt / 8;
         double* m = &mb[std::size_t(c) * nnew];
-        for (int i = ia; i < ib; ++i) {
-          const double left = (p0mb[i] - p1mb[i]) + (p0mt[i] + p1mt[i]) + w * (s00[i] + s01[i]);
-          const double right = (p0pb[i + 1] - p1pb[i + 1]) + (p0pt[i + 1] + p1pt[i + 1]) +
-                               w * (s10[i + 1] + s11[i + 1]);
-          m[i] = (clip_lo && i == 0) ? right : (clip_hi && i == nnew - 1) ? left : left + right;
+        kernels::content_balance(ib - ia, p0mb + ia, p1mb + ia, p0mt + ia, p1mt + ia, p0pb + ia, p1pb + ia,
+                                 p0pt + ia, p1pt + ia, s00 + ia, s01 + ia, s10 + ia, s11 + ia, w, m + ia);
+        // A clipped side point keeps its inner side only: the right one at i = 0, the left at nnew - 1.
+        if (clip_lo && ia == 0)
+          m[0] = (p0pb[1] - p1pb[1]) + (p0pt[1] + p1pt[1]) + w * (s10[1] + s11[1]);
+        if (clip_hi && ib == nnew && !(clip_lo && nnew - 1 == 0)) {
+          const int i = nnew - 1;
+          m[i] = (p0mb[i] - p1mb[i]) + (p0mt[i] + p1mt[i]) + w * (s00[i] + s01[i]);
         }
         // Provisional U_P with the corners' mean slope for the top-face moment; corrected
         // below once the new slope is known, so that (U_P, U_x) hold exactly m.
@@ -354,20 +351,19 @@ void Solver::march_rows(const Level& src, Level& dst, bool to_cells, double dt,
         const double *a2b = B.at(kA2, c), *a2t = T.at(kA2, c);
         const double *a3b = B.at(kA3, c), *a3t = T.at(kA3, c);
         double* u = &dst.U[c][pd];
-#pragma omp simd
-        for (int i = ia; i < ib; ++i) {
-          u[i] = (q0b[i] + q0b[i + 1] + q0t[i] + q0t[i + 1]) +
-                 (a1b[i] + a1t[i] - a1b[i + 1] - a1t[i + 1]) +
-                 (a2b[i] + a2b[i + 1] - a2t[i] - a2t[i + 1]) +
-                 (a3b[i] + a3t[i + 1] - a3b[i + 1] - a3t[i]);
-        }
+        kernels::flux_balance(ib - ia, q0b + ia, q0t + ia, a1b + ia, a1t + ia, a2b + ia, a2t + ia, a3b + ia,
+                              a3t + ia, u + ia);
         if (explicit_src) {
           const double *s00 = B.at(kS0, c), *s10 = B.at(kS1, c);
           const double *s01 = T.at(kS2, c), *s11 = T.at(kS3, c);
           const double w = dt / 8;
           const char* skip = lxf ? lxf->data() + pd : nullptr;
-          for (int i = ia; i < ib; ++i)
-            if (!skip || !skip[i]) u[i] += w * ((s00[i] + s10[i + 1]) + (s01[i] + s11[i + 1]));
+          if (!skip) {
+            kernels::add_sources(ib - ia, s00 + ia, s10 + ia, s01 + ia, s11 + ia, w, u + ia);
+          } else {
+            for (int i = ia; i < ib; ++i)
+              if (!skip[i]) u[i] += w * ((s00[i] + s10[i + 1]) + (s01[i] + s11[i + 1]));
+          }
         }
       }
       if (explicit_src && lxf && !rw) {
@@ -504,35 +500,14 @@ void Solver::march_rows(const Level& src, Level& dst, bool to_cells, double dt,
           const double ix = 2.0 / dx, iy = 2.0 / dy;
           // The 1e-300 only matters where both differences vanish (then 0 / 1e-300 = 0);
           // for any |d| above 1e-284 it is lost in rounding, so the result is exact.
-          if (alpha == 1.0) {
-#pragma omp simd
-            for (int i = ia; i < ib; ++i) {
-              const OneSided d = one_sided(u[i], upb[i], upb[i + 1], upt[i], upt[i + 1], ix, iy);
-              const double axm = std::fabs(d.xm), axp = std::fabs(d.xp);
-              const double aym = std::fabs(d.ym), ayp = std::fabs(d.yp);
-              ux[i] = (axp * d.xm + axm * d.xp) / (axm + axp + 1e-300);
-              uy[i] = (ayp * d.ym + aym * d.yp) / (aym + ayp + 1e-300);
-            }
-          } else {
-#pragma omp simd
-            for (int i = ia; i < ib; ++i) {
-              ux[i] = 0.5 * ((0.5 * (upb[i + 1] + upt[i + 1]) - u[i]) +
-                             (u[i] - 0.5 * (upb[i] + upt[i]))) * ix;
-              uy[i] = 0.5 * ((0.5 * (upt[i] + upt[i + 1]) - u[i]) +
-                             (u[i] - 0.5 * (upb[i] + upb[i + 1]))) * iy;
-            }
-          }
+          if (alpha == 1.0) kernels::derivatives_alpha1(ib - ia, u + ia, upb + ia, upt + ia, ix, iy, ux + ia, uy + ia);
+          else kernels::derivatives_central(ib - ia, u + ia, upb + ia, upt + ia, ix, iy, ux + ia, uy + ia);
         } else if (!ctau) {
           const double ix = 2.0 / dx, iy = 2.0 / dy;
           if (alpha == 2.0) {
             // The solid scenes' choice: w_alpha_2 vectorises, w_alpha's pow does not (as a
             // scalar loop this was the hottest part of march_rows in bench-solids' JC state).
-#pragma omp simd
-            for (int i = ia; i < ib; ++i) {
-              const OneSided d = one_sided(u[i], upb[i], upb[i + 1], upt[i], upt[i + 1], ix, iy);
-              ux[i] = w_alpha_2(d.xm, d.xp);
-              uy[i] = w_alpha_2(d.ym, d.yp);
-            }
+            kernels::derivatives_alpha2(ib - ia, u + ia, upb + ia, upt + ia, ix, iy, ux + ia, uy + ia);
           } else {
             for (int i = ia; i < ib; ++i) {
               const OneSided d = one_sided(u[i], upb[i], upb[i + 1], upt[i], upt[i + 1], ix, iy);

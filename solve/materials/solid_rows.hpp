@@ -23,7 +23,7 @@
 #include "core/vector_math.hpp"
 #include "solve/materials/eos/eos_state.hpp"
 #include "solve/materials/layout.hpp"
-#include "solve/materials/row_clones.hpp"
+#include "core/row_clones.hpp"
 #include "solve/physics/physics.hpp"
 
 // The row functions are built for AVX-512, AVX2 and the baseline x86-64 (SSE2) and one is

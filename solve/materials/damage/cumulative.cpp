@@ -4,7 +4,7 @@
 #include "solve/materials/damage/cumulative.hpp"
 
 #include "core/vector_math.hpp"
-#include "solve/materials/row_clones.hpp"
+#include "core/row_clones.hpp"
 
 namespace crater::materials {
 

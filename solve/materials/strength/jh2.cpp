@@ -12,7 +12,7 @@
 #include "core/vector_math.hpp"
 #include "solve/materials/damage/jh2_damage.hpp"
 #include "solve/materials/radial_return.hpp"
-#include "solve/materials/row_clones.hpp"
+#include "core/row_clones.hpp"
 #include "solve/materials/strength/jh2.hpp"
 
 namespace crater::materials {

@@ -16,7 +16,7 @@
 
 #include "core/vector_math.hpp"
 #include "solve/materials/radial_return.hpp"
-#include "solve/materials/row_clones.hpp"
+#include "core/row_clones.hpp"
 #include "solve/materials/strength/johnson_cook.hpp"
 
 namespace crater::materials {

@@ -1,7 +1,7 @@
 // The closed-form radial return of the models linear in the plastic strain increment
 // (perfectly plastic, linear hardening) over a block of points, vectorised:
 // sigma_y = y0 + h eps_p, d = (sigma_trial - y_static) / (3 G + h), as radial_return's.
-#include "solve/materials/row_clones.hpp"
+#include "core/row_clones.hpp"
 #include "solve/materials/strength/linear_hardening.hpp"
 #include "solve/materials/strength/perfectly_plastic.hpp"
 
