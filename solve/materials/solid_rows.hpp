@@ -171,12 +171,9 @@ class SolidRows {
 
   // The pressure (Solid::local's p, the porous one where the layout has xi) of n points.
   CRATER_ROW_CLONES void pressures(int n, const double* const* Urow, double* p) const {
-    const int N = L_.n;
     for (int k0 = 0; k0 < n; k0 += kBlock) {
-      Rows U;
-      for (int c = 0; c < N; ++c) U[c] = Urow[c] + k0;
       Local l;
-      local(std::min(kBlock, n - k0), U, l);
+      local_from(n, Urow, k0, l);
       for (int k = 0; k < l.n; ++k) p[k0 + k] = l.p[k];
     }
   }
@@ -275,6 +272,14 @@ class SolidRows {
       l.u[k] = U1[k] * ir;
       l.v[k] = U2[k] * ir;
     }
+  }
+
+  // local() of the block of a row's n points that starts at point k0 (l keeps the row's
+  // pointers, not the Rows array).
+  CRATER_ROW_INLINE void local_from(int n, const double* const* Urow, int k0, Local& l) const {
+    Rows U;
+    for (int c = 0; c < L_.n; ++c) U[c] = Urow[c] + k0;
+    local(std::min(kBlock, n - k0), U, l);
   }
 
   // Solid::local and local_porous.

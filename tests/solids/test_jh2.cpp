@@ -17,6 +17,7 @@
 #include "solve/materials/registry.hpp"
 #include "solve/materials/solid.hpp"
 #include "solve/materials/strength/jh2.hpp"
+#include "tests/solids/helpers.hpp"
 
 using namespace crater;
 using namespace crater::materials;
@@ -109,29 +110,22 @@ TEST(Jh2, BlockReturnAndDamageAreThePointByPointOnes) {
   for (const Jh2Params& q : {table3(), capped}) {
     const Jh2 m(q);
     for (double dt : {0.0, 1e-10, 1e-8, 1e-6}) {
-      std::vector<double> sigma, ep, T, D, p;
+      test::ReturnPoints pts;
       for (double pr : {-0.3e9, -0.1e9, 0.0, 0.5e9, 2.92e9, 20e9})
         for (double d : {0.0, 0.4, 1.0})
           for (double over : {-0.5, 1e-9, 1e-4, 1e-2, 1.0, 10.0}) {
-            const YieldState st{0.0, 0.0, 293.0, d, pr};
-            const double y = m.yield(st);
-            sigma.push_back(y > 0.0 ? y * (1.0 + over) : 1e8 * (1.0 + over));
-            ep.push_back(0.0), T.push_back(293.0), D.push_back(d), p.push_back(pr);
+            const double y = m.yield(YieldState{0.0, 0.0, 293.0, d, pr});
+            pts.add(y > 0.0 ? y * (1.0 + over) : 1e8 * (1.0 + over), 0.0, 293.0, d, pr);
           }
-      const int n = int(sigma.size());
-      std::vector<int> pl(n);
-      std::vector<double> dep(n), scale(n), yield(n);
-      ReturnBlock b;
-      b.n = n, b.sigma_trial = sigma.data(), b.eps_p = ep.data(), b.T = T.data(), b.D = D.data();
-      b.p = p.data(), b.plastic = pl.data(), b.dep = dep.data(), b.scale = scale.data(), b.yield = yield.data();
-      m.return_block(b, G, dt);
+      pts.run(m, G, dt);
+      const int n = pts.size();
       for (int k = 0; k < n; ++k) {
-        const ReturnResult r = radial_return(sigma[k], G, m, YieldState{0.0, 0.0, 293.0, D[k], p[k]}, dt);
-        ASSERT_EQ(pl[k], int(r.plastic)) << "point " << k << " dt " << dt;
-        const double unit = sigma[k] / (3.0 * G);
-        EXPECT_NEAR(dep[k], r.dep, 1e-12 * unit) << "point " << k << " dt " << dt;
-        EXPECT_NEAR(scale[k], r.scale, 1e-11) << "point " << k << " dt " << dt;
-        worst = std::max(worst, std::fabs(dep[k] - r.dep) / unit);
+        const ReturnResult r = radial_return(pts.sigma[k], G, m, YieldState{0.0, 0.0, 293.0, pts.D[k], pts.p[k]}, dt);
+        ASSERT_EQ(pts.plastic[k], int(r.plastic)) << "point " << k << " dt " << dt;
+        const double unit = pts.sigma[k] / (3.0 * G);
+        EXPECT_NEAR(pts.dep[k], r.dep, 1e-12 * unit) << "point " << k << " dt " << dt;
+        EXPECT_NEAR(pts.scale[k], r.scale, 1e-11) << "point " << k << " dt " << dt;
+        worst = std::max(worst, std::fabs(pts.dep[k] - r.dep) / unit);
         plastic += r.plastic;
       }
       // The damage increments of the same points with the returns' dep.
@@ -140,13 +134,13 @@ TEST(Jh2, BlockReturnAndDamageAreThePointByPointOnes) {
       const Jh2Damage dmg(dq);
       std::vector<double> inc(n), zero(n, 0.0);
       DamageBlock db;
-      db.n = n, db.triaxiality = zero.data(), db.rate = zero.data(), db.T = T.data(), db.p = p.data();
-      db.dep = dep.data(), db.increment = inc.data();
+      db.n = n, db.triaxiality = zero.data(), db.rate = zero.data(), db.T = pts.T.data(), db.p = pts.p.data();
+      db.dep = pts.dep.data(), db.increment = inc.data();
       dmg.increment_block(db);
       for (int k = 0; k < n; ++k) {
         DamageState s;
-        s.p = p[k];
-        const double ref = dmg.increment(s, dep[k]);
+        s.p = pts.p[k];
+        const double ref = dmg.increment(s, pts.dep[k]);
         EXPECT_NEAR(inc[k], ref, 1e-14 * std::fabs(ref)) << "point " << k;
       }
     }

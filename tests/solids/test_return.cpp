@@ -106,35 +106,27 @@ TEST(RadialReturn, JohnsonCookBlockReturnIsThePointByPointOne) {
   int fallbacks = 0, plastic = 0;
   for (const auto& m : models)
     for (double dt : {0.0, 1e-10, 1e-8, 1e-6}) {
-      std::vector<double> sigma, ep, T, D, p;
+      test::ReturnPoints pts;
       for (double e : {0.0, 1e-4, 1e-2, 0.3})
         for (double t : {293.0, 850.0, 2000.0})  // 2000 K: above both melt temperatures
           for (double d : {0.0, 0.2, 1.0})
             for (double over : {-0.5, 1e-9, 1e-6, 1e-3, 0.1, 1.0, 10.0, -1e-12}) {
-              const YieldState st{e, 0.0, t, d, 0.0};
-              const double y = m.yield(st);
-              sigma.push_back(y > 0.0 ? y * (1.0 + over) : 1e8 * (2.0 + over));
-              ep.push_back(e), T.push_back(t), D.push_back(d), p.push_back(0.0);
+              const double y = m.yield(YieldState{e, 0.0, t, d, 0.0});
+              pts.add(y > 0.0 ? y * (1.0 + over) : 1e8 * (2.0 + over), e, t, d, 0.0);
             }
-      const int n = int(sigma.size());
-      std::vector<int> pl(n);
-      std::vector<double> dep(n), scale(n), yield(n);
-      ReturnBlock b;
-      b.n = n, b.sigma_trial = sigma.data(), b.eps_p = ep.data(), b.T = T.data(), b.D = D.data();
-      b.p = p.data(), b.plastic = pl.data(), b.dep = dep.data(), b.scale = scale.data(), b.yield = yield.data();
-      m.return_block(b, G, dt);
-      for (int k = 0; k < n; ++k) {
-        const YieldState st{ep[k], 0.0, T[k], D[k], 0.0};
-        const ReturnResult r = radial_return(sigma[k], G, m, st, dt);
-        ASSERT_EQ(pl[k], int(r.plastic)) << m.name() << " point " << k;
-        const double unit = sigma[k] / (3.0 * G);
-        EXPECT_NEAR(dep[k], r.dep, 1e-13 * unit) << m.name() << " point " << k << " dt " << dt;
-        EXPECT_NEAR(scale[k], r.scale, 1e-12) << m.name() << " point " << k << " dt " << dt;
-        EXPECT_NEAR(yield[k], r.yield, 1e-12 * sigma[k]) << m.name() << " point " << k;
-        worst = std::max(worst, std::fabs(dep[k] - r.dep) / unit);
-        worst_scale = std::max(worst_scale, std::fabs(scale[k] - r.scale));
+      pts.run(m, G, dt);
+      for (int k = 0; k < pts.size(); ++k) {
+        const double sigma = pts.sigma[k], T = pts.T[k];
+        const ReturnResult r = radial_return(sigma, G, m, YieldState{pts.ep[k], 0.0, T, pts.D[k], 0.0}, dt);
+        ASSERT_EQ(pts.plastic[k], int(r.plastic)) << m.name() << " point " << k;
+        const double unit = sigma / (3.0 * G);
+        EXPECT_NEAR(pts.dep[k], r.dep, 1e-13 * unit) << m.name() << " point " << k << " dt " << dt;
+        EXPECT_NEAR(pts.scale[k], r.scale, 1e-12) << m.name() << " point " << k << " dt " << dt;
+        EXPECT_NEAR(pts.yield[k], r.yield, 1e-12 * sigma) << m.name() << " point " << k;
+        worst = std::max(worst, std::fabs(pts.dep[k] - r.dep) / unit);
+        worst_scale = std::max(worst_scale, std::fabs(pts.scale[k] - r.scale));
         plastic += r.plastic;
-        fallbacks += r.plastic && m.thermal_factor(T[k]) == 0.0;
+        fallbacks += r.plastic && m.thermal_factor(T) == 0.0;
       }
     }
   EXPECT_GT(fallbacks, 0);  // the melted points went through the fallback
@@ -149,27 +141,18 @@ TEST(RadialReturn, LinearBlockReturnsAreThePointByPointOnes) {
   const PerfectlyPlastic pp(0.26e9);
   const LinearHardening lh(1.9e9, LinearHardening::plastic_modulus(204e9, 15e9));
   for (const Strength* m : {static_cast<const Strength*>(&pp), static_cast<const Strength*>(&lh)}) {
-    std::vector<double> sigma, ep, T, D, p;
+    test::ReturnPoints pts;
     for (double e : {0.0, 1e-3, 0.2})
-      for (double over : {-0.5, 0.0, 1e-9, 1e-3, 1.0, 100.0}) {
-        const YieldState st{e, 0.0, 293.0, 0.0, 0.0};
-        sigma.push_back(m->yield(st) * (1.0 + over));
-        ep.push_back(e), T.push_back(293.0), D.push_back(0.0), p.push_back(0.0);
-      }
-    const int n = int(sigma.size());
-    std::vector<int> pl(n);
-    std::vector<double> dep(n), scale(n), yield(n);
-    ReturnBlock b;
-    b.n = n, b.sigma_trial = sigma.data(), b.eps_p = ep.data(), b.T = T.data(), b.D = D.data();
-    b.p = p.data(), b.plastic = pl.data(), b.dep = dep.data(), b.scale = scale.data(), b.yield = yield.data();
-    m->return_block(b, G, 1e-8);
+      for (double over : {-0.5, 0.0, 1e-9, 1e-3, 1.0, 100.0})
+        pts.add(m->yield(YieldState{e, 0.0, 293.0, 0.0, 0.0}) * (1.0 + over), e, 293.0, 0.0, 0.0);
+    pts.run(*m, G, 1e-8);
     int plastic = 0;
-    for (int k = 0; k < n; ++k) {
-      const ReturnResult r = radial_return(sigma[k], G, *m, YieldState{ep[k], 0.0, 293.0, 0.0, 0.0}, 1e-8);
-      EXPECT_EQ(pl[k], int(r.plastic)) << m->name() << " point " << k;
-      EXPECT_EQ(dep[k], r.dep) << m->name() << " point " << k;
-      EXPECT_EQ(scale[k], r.scale) << m->name() << " point " << k;
-      EXPECT_EQ(yield[k], r.yield) << m->name() << " point " << k;
+    for (int k = 0; k < pts.size(); ++k) {
+      const ReturnResult r = radial_return(pts.sigma[k], G, *m, YieldState{pts.ep[k], 0.0, 293.0, 0.0, 0.0}, 1e-8);
+      EXPECT_EQ(pts.plastic[k], int(r.plastic)) << m->name() << " point " << k;
+      EXPECT_EQ(pts.dep[k], r.dep) << m->name() << " point " << k;
+      EXPECT_EQ(pts.scale[k], r.scale) << m->name() << " point " << k;
+      EXPECT_EQ(pts.yield[k], r.yield) << m->name() << " point " << k;
       plastic += r.plastic;
     }
     EXPECT_EQ(plastic, 12) << m->name();  // 4 of the 6 trial stresses per eps_p are above the yield
