@@ -1,8 +1,8 @@
 #!/usr/bin/python3
 """make impact-map: which sphere-on-plate impacts the multimaterial mode survives.
 
-A sphere on a plate (sphere-plate.toml, r-z): al1100 on al1100, and a glass-density
-sphere on al1100 (the scene's "glass" stand-in: al1100 with soda-lime glass's density),
+A sphere on a plate (sphere-plate.toml, r-z): al1100 on al1100, and a soda-lime glass
+sphere on al1100 (JH-2 and the polynomial EOS, the paper's spall projectile),
 at every impact speed and CFL number of the map, on a coarse grid. Per run: whether it
 reached the end time, crater-solve's exit code and, where it stopped, its failure line;
 the conservation error of the budgets (crater-post's metrics.conservation: mass, energy,
@@ -122,7 +122,7 @@ def draw(path, runs, pairs, speeds, cfls):
         ax.set_yticks(range(len(cfls)), ["%g" % c for c in cfls])
         ax.set_xlabel("impact speed (km/s)")
         ax.set_ylabel("CFL")
-        ax.set_title("%s sphere on al1100 plate" % ("al1100" if pair == "al" else "glass-density (al1100-like)"),
+        ax.set_title("%s sphere on al1100 plate" % ("al1100" if pair == "al" else "soda-lime glass"),
                      fontsize=9)
     fig.suptitle("impact map: green finished, red stopped (t: its last checkpoint); dE: energy conservation error "
                  "(stopped runs: to their last checkpoint); fb: positivity fallbacks",
