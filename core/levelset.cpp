@@ -12,6 +12,9 @@ namespace crater {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
+// Link-cell pairs of a front's distance below which one thread does it: about 0.7 ms of
+// work (2.7 ns a pair, one thread), above a parallel region's wake-up with passive threads.
+constexpr double kThreadedPairs = 1 << 18;
 
 bool has_inside(const Front& f) { return f.closed || f.ends_on_axis; }
 
@@ -35,16 +38,48 @@ inline void centre_range(const Grid& g, int axis, double lo, double hi, int& a, 
   b = std::min(b, g.cells[axis] + g.ghost - 1);
 }
 
-// Blocks of rows for the threaded loops: a few per thread (the fronts cover rows
-// unevenly), none of fewer than 8 rows.
+// Blocks of rows for the threaded loops: blocks of 4 rows, so that a front's dense rows (a
+// body's flat face holds most of its links in a few rows) are shared out among the threads
+// (each block walks only its own links, bin_links); one block on one thread.
 int row_blocks(int rows) {
-  const int threads = omp_get_max_threads();
-  return std::max(1, std::min(4 * threads, rows / 8));
+  if (omp_get_max_threads() == 1) return 1;
+  return std::max(1, rows / 4);
 }
 
 // The index of cell (i, j) in an array over the window w, row-major.
 inline std::size_t window_index(const CellWindow& w, int i, int j) {
   return std::size_t(j - w.j0) * std::size_t(w.i1 - w.i0 + 1) + std::size_t(i - w.i0);
+}
+
+// The window's rows in blocks (row_blocks of them, block b from row first[b] to first[b + 1]
+// - 1) and each block's links: those whose rows, by row_range(k, ja, jb), meet the block's,
+// in the order of k. The threaded loops over the blocks walk their own links only: walking
+// every link in every block, the level sets of the moved fronts took as long on 2 threads as
+// on 1 (the Taylor cylinder at 80 x 208: 0.364 against 0.346 s of a 400-step run).
+struct LinkBins {
+  std::vector<int> first;
+  std::vector<std::vector<std::uint32_t>> links;
+  int blocks() const { return int(links.size()); }
+};
+template <class RowRange>
+LinkBins bin_links(const CellWindow& w, std::size_t links, RowRange&& row_range) {
+  const int rows = w.j1 - w.j0 + 1, blocks = row_blocks(rows);
+  LinkBins b;
+  b.first.resize(std::size_t(blocks) + 1);
+  for (int k = 0; k <= blocks; ++k) b.first[std::size_t(k)] = w.j0 + int(std::int64_t(rows) * k / blocks);
+  std::vector<int> block_of(std::size_t(rows > 0 ? rows : 0));
+  for (int k = 0; k < blocks; ++k)
+    for (int j = b.first[std::size_t(k)]; j < b.first[std::size_t(k) + 1]; ++j) block_of[std::size_t(j - w.j0)] = k;
+  b.links.resize(std::size_t(blocks));
+  for (std::size_t k = 0; k < links; ++k) {
+    int ja, jb;
+    row_range(k, ja, jb);
+    ja = std::max(ja, w.j0), jb = std::min(jb, w.j1);
+    if (ja > jb) continue;
+    for (int q = block_of[std::size_t(ja - w.j0)]; q <= block_of[std::size_t(jb - w.j0)]; ++q)
+      b.links[std::size_t(q)].push_back(std::uint32_t(k));
+  }
+  return b;
 }
 
 // inside[window_index(w, i, j)] = 1 where the centre of cell (i, j) of the window w is inside
@@ -54,26 +89,30 @@ void inside_flags(const std::vector<double>& X, const std::vector<double>& Y, co
                   std::vector<char>& inside) {
   inside.assign(std::size_t(w.i1 - w.i0 + 1) * std::size_t(w.j1 - w.j0 + 1), 0);
   const std::size_t n = X.size();
-  const int rows = w.j1 - w.j0 + 1;
-  // Rows in blocks, one thread each: every block walks all links in order and keeps the
+  // A link's rows: one row more on each side, since a marker exactly at a row's height can
+  // round out of the range, and a lost crossing flips the sign of the whole row. The
+  // half-open test below decides each row exactly.
+  auto link_rows = [&](std::size_t k, int& j0, int& j1) {
+    const std::size_t l = (k + 1) % n;
+    centre_range(g, 1, std::min(Y[k], Y[l]), std::max(Y[k], Y[l]), j0, j1);
+    j0 = std::max(j0 - 1, -g.ghost);
+    j1 = std::min(j1 + 1, g.cells[1] + g.ghost - 1);
+  };
+  // Rows in blocks, one thread each: every block walks its links in order and keeps the
   // crossings of its own rows, so each row sees the same crossings in the same order as a
   // serial walk (the result does not depend on the thread count).
-  const int blocks = row_blocks(rows);
+  const LinkBins bins = bin_links(w, n, link_rows);
 #pragma omp parallel for schedule(dynamic, 1)
-  for (int blk = 0; blk < blocks; ++blk) {
-    const int rlo = w.j0 + int(std::int64_t(rows) * blk / blocks);
-    const int rhi = w.j0 + int(std::int64_t(rows) * (blk + 1) / blocks);  // rows rlo .. rhi - 1
+  for (int blk = 0; blk < bins.blocks(); ++blk) {
+    const int rlo = bins.first[std::size_t(blk)], rhi = bins.first[std::size_t(blk) + 1];  // rows rlo .. rhi - 1
     std::vector<std::vector<double>> cross(std::size_t(rhi - rlo));
-    for (std::size_t k = 0; k < n; ++k) {
-      const std::size_t l = (k + 1) % n;
+    for (const std::uint32_t kk : bins.links[std::size_t(blk)]) {
+      const std::size_t k = kk, l = (k + 1) % n;
       const double ya = Y[k], yb = Y[l];
       int j0, j1;
-      centre_range(g, 1, std::min(ya, yb), std::max(ya, yb), j0, j1);
-      // One row more on each side: a marker exactly at a row's height can round out of the
-      // range, and a lost crossing flips the sign of the whole row. The half-open test
-      // below decides each row exactly.
-      j0 = std::max({j0 - 1, -g.ghost, rlo});
-      j1 = std::min({j1 + 1, g.cells[1] + g.ghost - 1, rhi - 1});
+      link_rows(k, j0, j1);
+      j0 = std::max(j0, rlo);
+      j1 = std::min(j1, rhi - 1);
       for (int j = j0; j <= j1; ++j) {
         const double y = g.yc(j);
         if ((ya <= y) == (yb <= y)) continue;
@@ -155,26 +194,50 @@ bool distance_points(const Front& f, std::vector<double>& X, std::vector<double>
 void signed_distance_in(const std::vector<double>& X, const std::vector<double>& Y, bool inside, const Grid& g,
                         std::vector<double>& phi, double band_cells, const CellWindow& w) {
   const double band = band_cells * g.hmin();
-  // The squared distances over the window only (window_index), as the inside flags: a
-  // crack's window is a few cells. 200 loops of 8 markers on the 320 x 952 grid of the
-  // plugging case at 0.125 mm, one thread: 24.4 ms per pass with grid-sized arrays per
-  // front, 9.7 with these windowed, 2.3 with the caller's phi reused too (level_sets.cpp).
-  std::vector<double> d2(std::size_t(w.i1 - w.i0 + 1) * std::size_t(w.j1 - w.j0 + 1), band * band);
-  auto d2_at = [&](int i, int j) -> double& { return d2[window_index(w, i, j)]; };
+  phi.resize(g.cell_count());
   const std::size_t n = X.size();
   const std::size_t links = inside ? n : (n ? n - 1 : 0);
-  // Rows in blocks, one thread each, every block walking all links: a minimum does not
-  // depend on the order it is taken in, so the result is the serial one bit for bit (the
-  // level sets of the moved fronts were 10.8 % of a Taylor step at 40 x 104 on 2 threads).
-  const int rows = w.j1 - w.j0 + 1, blocks = row_blocks(rows);
-#pragma omp parallel for schedule(dynamic, 1)
-  for (int blk = 0; blk < blocks; ++blk) {
-    const int rlo = w.j0 + int(std::int64_t(rows) * blk / blocks);
-    const int rhi = w.j0 + int(std::int64_t(rows) * (blk + 1) / blocks) - 1;
-    for (std::size_t k = 0; k < links; ++k) {
-      const std::size_t l = (k + 1) % n;
+  // A link's rows: within the band of its box for the distance, and for the inside's
+  // crossings one row beyond its own (a marker exactly at a row's height can round out of
+  // the range, and a lost crossing flips the sign of the whole row; the half-open test
+  // below decides each row exactly).
+  auto band_rows = [&](std::size_t k, int& j0, int& j1) {
+    const std::size_t l = (k + 1) % n;
+    centre_range(g, 1, std::min(Y[k], Y[l]) - band, std::max(Y[k], Y[l]) + band, j0, j1);
+  };
+  auto crossing_rows = [&](std::size_t k, int& j0, int& j1) {
+    const std::size_t l = (k + 1) % n;
+    centre_range(g, 1, std::min(Y[k], Y[l]), std::max(Y[k], Y[l]), j0, j1);
+    j0 = std::max(j0 - 1, -g.ghost);
+    j1 = std::min(j1 + 1, g.cells[1] + g.ghost - 1);
+  };
+  const LinkBins bins = bin_links(w, links, [&](std::size_t k, int& j0, int& j1) {
+    band_rows(k, j0, j1);
+    if (inside) {
+      int c0, c1;
+      crossing_rows(k, c0, c1);
+      j0 = std::min(j0, c0), j1 = std::max(j1, c1);
+    }
+  });
+  // Rows in blocks, each block its own from start to end: the squared distances over its
+  // rows (a minimum over its links, whose order does not matter), the crossings of its rows
+  // in the order of the links (sorted), then phi: the serial result bit for bit, whatever
+  // the threads. One parallel region per front, and none for a small one (a crack's window):
+  // with OMP_WAIT_POLICY=passive each region wakes the sleeping threads, and the three
+  // regions per front this had took as long on 2 threads as the work on 1 (Taylor 80 x 208).
+  const double cells_per_link = (2.0 * band_cells + 1.0) * (2.0 * band_cells + 1.0);
+  const bool threaded = double(links) * cells_per_link >= kThreadedPairs;
+  const int ni = w.i1 - w.i0 + 1;
+#pragma omp parallel for schedule(dynamic, 1) if (threaded)
+  for (int blk = 0; blk < bins.blocks(); ++blk) {
+    const int rlo = bins.first[std::size_t(blk)], rhi = bins.first[std::size_t(blk) + 1] - 1;
+    // The block's squared distances, row-major from row rlo.
+    std::vector<double> d2(std::size_t(ni) * std::size_t(rhi - rlo + 1), band * band);
+    auto d2_at = [&](int i, int j) -> double& { return d2[std::size_t(j - rlo) * std::size_t(ni) + std::size_t(i - w.i0)]; };
+    for (const std::uint32_t kk : bins.links[std::size_t(blk)]) {
+      const std::size_t k = kk, l = (k + 1) % n;
       int i0, i1, j0, j1;
-      centre_range(g, 1, std::min(Y[k], Y[l]) - band, std::max(Y[k], Y[l]) + band, j0, j1);
+      band_rows(k, j0, j1);
       j0 = std::max(j0, rlo), j1 = std::min(j1, rhi);
       if (j0 > j1) continue;
       centre_range(g, 0, std::min(X[k], X[l]) - band, std::max(X[k], X[l]) + band, i0, i1);
@@ -208,27 +271,43 @@ void signed_distance_in(const std::vector<double>& X, const std::vector<double>&
         }
       }
     }
-  }
-  if (n == 1) {  // a lone marker: distance to the point
-    int i0, i1, j0, j1;
-    centre_range(g, 0, X[0] - band, X[0] + band, i0, i1);
-    centre_range(g, 1, Y[0] - band, Y[0] + band, j0, j1);
-    i0 = std::max(i0, w.i0), i1 = std::min(i1, w.i1), j0 = std::max(j0, w.j0), j1 = std::min(j1, w.j1);
-    for (int j = j0; j <= j1; ++j)
-      for (int i = i0; i <= i1; ++i) {
-        double& c = d2_at(i, j);
-        c = std::min(c, seg_dist2(g.xc(i), g.yc(j), X[0], Y[0], X[0], Y[0]));
+    if (n == 1) {  // a lone marker: distance to the point
+      int i0, i1, j0, j1;
+      centre_range(g, 0, X[0] - band, X[0] + band, i0, i1);
+      centre_range(g, 1, Y[0] - band, Y[0] + band, j0, j1);
+      i0 = std::max(i0, w.i0), i1 = std::min(i1, w.i1), j0 = std::max(j0, rlo), j1 = std::min(j1, rhi);
+      for (int j = j0; j <= j1; ++j)
+        for (int i = i0; i <= i1; ++i) {
+          double& c = d2_at(i, j);
+          c = std::min(c, seg_dist2(g.xc(i), g.yc(j), X[0], Y[0], X[0], Y[0]));
+        }
+    }
+    // The inside by crossing parity along each row (inside_flags' rule), then phi.
+    std::vector<std::vector<double>> cross(inside ? std::size_t(rhi - rlo + 1) : 0);
+    if (inside)
+      for (const std::uint32_t kk : bins.links[std::size_t(blk)]) {
+        const std::size_t k = kk, l = (k + 1) % n;
+        const double ya = Y[k], yb = Y[l];
+        int j0, j1;
+        crossing_rows(k, j0, j1);
+        j0 = std::max(j0, rlo), j1 = std::min(j1, rhi);
+        for (int j = j0; j <= j1; ++j) {
+          const double y = g.yc(j);
+          if ((ya <= y) == (yb <= y)) continue;
+          cross[std::size_t(j - rlo)].push_back(X[k] + (y - ya) * (X[l] - X[k]) / (yb - ya));
+        }
       }
-  }
-  phi.resize(g.cell_count());
-  std::vector<char> in;
-  if (inside) inside_flags(X, Y, g, w, in);
-#pragma omp parallel for schedule(static)
-  for (int j = w.j0; j <= w.j1; ++j) {
-    for (int i = w.i0; i <= w.i1; ++i) {
-      const std::size_t c = g.cell(i, j);
-      const double d = std::sqrt(d2_at(i, j));
-      phi[c] = (inside && in[window_index(w, i, j)]) ? -d : d;
+    for (int j = rlo; j <= rhi; ++j) {
+      std::vector<double> none;
+      auto& c = inside ? cross[std::size_t(j - rlo)] : none;
+      std::sort(c.begin(), c.end());
+      std::size_t m = 0;
+      for (int i = w.i0; i <= w.i1; ++i) {
+        const double x = g.xc(i);
+        while (m < c.size() && c[m] < x) ++m;
+        const double d = std::sqrt(d2_at(i, j));
+        phi[g.cell(i, j)] = (inside && (m & 1)) ? -d : d;
+      }
     }
   }
 }

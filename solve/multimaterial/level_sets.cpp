@@ -89,7 +89,9 @@ void LevelSets::project(const std::vector<Front>& fronts, std::vector<Material>&
             // so the maximum leaves it as it is (the level sets of the moved fronts were 29 % of
             // the plugging step at 0.125 mm, the plate's cracks walking the whole grid).
             const CellWindow w = signed_distance_near(f, vg, phi, band_cells_);
-#pragma omp parallel for schedule(static)
+            // In threads only for a large window: a crack's few cells do not pay for waking them.
+            const std::ptrdiff_t cells = std::ptrdiff_t(w.i1 - w.i0 + 1) * (w.j1 - w.j0 + 1);
+#pragma omp parallel for schedule(static) if (cells >= kThreadedVertices)
             for (int j = w.j0; j <= w.j1; ++j)
               for (int i = w.i0; i <= w.i1; ++i) {
                 const std::size_t p = vg.cell(i, j);
