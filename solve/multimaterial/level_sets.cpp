@@ -104,7 +104,7 @@ void LevelSets::project(const std::vector<Front>& fronts, std::vector<Material>&
                 signed_distance_near(wall_extended(f, grid_, sides_, (grid_.ghost - 0.25) * grid_.hmin()), vg, phi, band_cells_);
             const double band = band_cells_ * vg.hmin(), beyond = std::sqrt(band * band);
             const int ni = vg.cell_nx();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (nodes >= kThreadedVertices)
             for (int r = 0; r < vg.cell_ny(); ++r) {
               const int j = r - vg.ghost;
               const bool rows = j >= w.j0 && j <= w.j1;
@@ -120,7 +120,7 @@ void LevelSets::project(const std::vector<Front>& fronts, std::vector<Material>&
     // The union of the material's bodies, vertex by vertex (a parallel loop: each vertex
     // is its own minimum, whatever the threads).
     const std::size_t n = m.phi.size();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (std::ptrdiff_t(n) >= kThreadedVertices)
     for (std::size_t p = 0; p < n; ++p) {
       double v = 1e30;
       for (int b : m.bodies) v = std::min(v, body_phi_[std::size_t(b)][p]);
