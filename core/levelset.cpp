@@ -12,9 +12,10 @@ namespace crater {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-// Link-cell pairs of a front's distance below which one thread does it: about 0.7 ms of
-// work (2.7 ns a pair, one thread), above a parallel region's wake-up with passive threads.
-constexpr double kThreadedPairs = 1 << 18;
+// Link-cell pairs of a front's distance below which one thread does it: about 0.2 ms of
+// work (3 ns a pair, one thread), twice a parallel region's wake-up with passive threads.
+// (The Taylor cylinder's outline at 80 x 208: 238 000 pairs, 0.77 ms.)
+constexpr double kThreadedPairs = 1 << 16;
 
 bool has_inside(const Front& f) { return f.closed || f.ends_on_axis; }
 
