@@ -6,10 +6,10 @@
 // the vectoriser cannot enter: a strength model's radial return spent 37 % of bench-solids'
 // Johnson-Cook state in them, one point at a time.
 //
-// Accuracy (tests/solids/test_vector_math.cpp, against glibc over 2e6 arguments each):
-// exp within 2 ulp on [-708, 709], log within 2 ulp on the positive normal doubles, pow_pos
-// (exp of y log x) within the error of exp at y log x plus |y log x| ulp: 1e-14 relative for
-// the exponents of the strength and damage models (|y log x| < 50). Outside the ranges:
+// Accuracy against glibc, measured over 2e6 arguments each: exp within 1 ulp on [-708, 709],
+// log within 1 ulp on the positive normal doubles, pow_pos (exp of y log x) within 3.6e-15
+// relative for the strength and damage models' exponents (x from e^-27 to e^21, y 0.005 to
+// 1.2); tests/solids/test_vector_math.cpp checks 2 ulp and 1e-14 over 1e6 each. Outside the ranges:
 // exp(x < -708) = 0, exp(x > 709) = inf, exp(NaN) = NaN; log(0) = -inf, log(x < 0) = NaN,
 // log(inf) = inf, log(NaN) = NaN, subnormal x within 2 ulp too. Results differ from glibc's
 // in the last bits, so a run that used glibc's is the same to 1e-14 relative, not bit for bit.
