@@ -54,9 +54,8 @@ inline std::size_t window_index(const CellWindow& w, int i, int j) {
 
 // The window's rows in blocks (row_blocks of them, block b from row first[b] to first[b + 1]
 // - 1) and each block's links: those whose rows, by row_range(k, ja, jb), meet the block's,
-// in the order of k. The threaded loops over the blocks walk their own links only: walking
-// every link in every block, the level sets of the moved fronts took as long on 2 threads as
-// on 1 (the Taylor cylinder at 80 x 208: 0.364 against 0.346 s of a 400-step run).
+// in the order of k. The threaded loops over the blocks walk their own links only (a link
+// meets the few blocks its rows reach, not all of them).
 struct LinkBins {
   std::vector<int> first;
   std::vector<std::vector<std::uint32_t>> links;
@@ -83,43 +82,48 @@ LinkBins bin_links(const CellWindow& w, std::size_t links, RowRange&& row_range)
   return b;
 }
 
+// The centre rows a link k of the closed outline (X, Y) may cross: one row more on each side,
+// since a marker exactly at a row's height can round out of the range, and a lost crossing
+// flips the sign of the whole row (add_crossings' half-open test decides each row exactly).
+void crossing_rows(const std::vector<double>& Y, const Grid& g, std::size_t k, int& j0, int& j1) {
+  const std::size_t l = (k + 1) % Y.size();
+  centre_range(g, 1, std::min(Y[k], Y[l]), std::max(Y[k], Y[l]), j0, j1);
+  j0 = std::max(j0 - 1, -g.ghost);
+  j1 = std::min(j1 + 1, g.cells[1] + g.ghost - 1);
+}
+
+// The x of link k's crossings with the centre rows rlo..rhi, appended to cross[j - rlo]
+// (half-open rule, so that a vertex on a row counts once).
+void add_crossings(const std::vector<double>& X, const std::vector<double>& Y, const Grid& g, std::size_t k,
+                   int rlo, int rhi, std::vector<std::vector<double>>& cross) {
+  const std::size_t l = (k + 1) % X.size();
+  const double ya = Y[k], yb = Y[l];
+  int j0, j1;
+  crossing_rows(Y, g, k, j0, j1);
+  j0 = std::max(j0, rlo), j1 = std::min(j1, rhi);
+  for (int j = j0; j <= j1; ++j) {
+    const double y = g.yc(j);
+    if ((ya <= y) == (yb <= y)) continue;
+    cross[std::size_t(j - rlo)].push_back(X[k] + (y - ya) * (X[l] - X[k]) / (yb - ya));
+  }
+}
+
 // inside[window_index(w, i, j)] = 1 where the centre of cell (i, j) of the window w is inside
 // the closed outline (crossing parity along each row, half-open rule so that a vertex on a
 // row counts once). Over the window only: a crack's is a few cells of the grid.
 void inside_flags(const std::vector<double>& X, const std::vector<double>& Y, const Grid& g, const CellWindow& w,
                   std::vector<char>& inside) {
   inside.assign(std::size_t(w.i1 - w.i0 + 1) * std::size_t(w.j1 - w.j0 + 1), 0);
-  const std::size_t n = X.size();
-  // A link's rows: one row more on each side, since a marker exactly at a row's height can
-  // round out of the range, and a lost crossing flips the sign of the whole row. The
-  // half-open test below decides each row exactly.
-  auto link_rows = [&](std::size_t k, int& j0, int& j1) {
-    const std::size_t l = (k + 1) % n;
-    centre_range(g, 1, std::min(Y[k], Y[l]), std::max(Y[k], Y[l]), j0, j1);
-    j0 = std::max(j0 - 1, -g.ghost);
-    j1 = std::min(j1 + 1, g.cells[1] + g.ghost - 1);
-  };
   // Rows in blocks, one thread each: every block walks its links in order and keeps the
   // crossings of its own rows, so each row sees the same crossings in the same order as a
   // serial walk (the result does not depend on the thread count).
-  const LinkBins bins = bin_links(w, n, link_rows);
+  const LinkBins bins =
+      bin_links(w, X.size(), [&](std::size_t k, int& j0, int& j1) { crossing_rows(Y, g, k, j0, j1); });
 #pragma omp parallel for schedule(dynamic, 1)
   for (int blk = 0; blk < bins.blocks(); ++blk) {
     const int rlo = bins.first[std::size_t(blk)], rhi = bins.first[std::size_t(blk) + 1];  // rows rlo .. rhi - 1
     std::vector<std::vector<double>> cross(std::size_t(rhi - rlo));
-    for (const std::uint32_t kk : bins.links[std::size_t(blk)]) {
-      const std::size_t k = kk, l = (k + 1) % n;
-      const double ya = Y[k], yb = Y[l];
-      int j0, j1;
-      link_rows(k, j0, j1);
-      j0 = std::max(j0, rlo);
-      j1 = std::min(j1, rhi - 1);
-      for (int j = j0; j <= j1; ++j) {
-        const double y = g.yc(j);
-        if ((ya <= y) == (yb <= y)) continue;
-        cross[std::size_t(j - rlo)].push_back(X[k] + (y - ya) * (X[l] - X[k]) / (yb - ya));
-      }
-    }
+    for (const std::uint32_t k : bins.links[std::size_t(blk)]) add_crossings(X, Y, g, k, rlo, rhi - 1, cross);
     for (int j = rlo; j < rhi; ++j) {
       auto& c = cross[std::size_t(j - rlo)];
       if (c.empty()) continue;
@@ -198,25 +202,16 @@ void signed_distance_in(const std::vector<double>& X, const std::vector<double>&
   phi.resize(g.cell_count());
   const std::size_t n = X.size();
   const std::size_t links = inside ? n : (n ? n - 1 : 0);
-  // A link's rows: within the band of its box for the distance, and for the inside's
-  // crossings one row beyond its own (a marker exactly at a row's height can round out of
-  // the range, and a lost crossing flips the sign of the whole row; the half-open test
-  // below decides each row exactly).
+  // A link's rows: within the band of its box for the distance, crossing_rows' for the inside.
   auto band_rows = [&](std::size_t k, int& j0, int& j1) {
     const std::size_t l = (k + 1) % n;
     centre_range(g, 1, std::min(Y[k], Y[l]) - band, std::max(Y[k], Y[l]) + band, j0, j1);
-  };
-  auto crossing_rows = [&](std::size_t k, int& j0, int& j1) {
-    const std::size_t l = (k + 1) % n;
-    centre_range(g, 1, std::min(Y[k], Y[l]), std::max(Y[k], Y[l]), j0, j1);
-    j0 = std::max(j0 - 1, -g.ghost);
-    j1 = std::min(j1 + 1, g.cells[1] + g.ghost - 1);
   };
   const LinkBins bins = bin_links(w, links, [&](std::size_t k, int& j0, int& j1) {
     band_rows(k, j0, j1);
     if (inside) {
       int c0, c1;
-      crossing_rows(k, c0, c1);
+      crossing_rows(Y, g, k, c0, c1);
       j0 = std::min(j0, c0), j1 = std::max(j1, c1);
     }
   });
@@ -284,23 +279,11 @@ void signed_distance_in(const std::vector<double>& X, const std::vector<double>&
         }
     }
     // The inside by crossing parity along each row (inside_flags' rule), then phi.
-    std::vector<std::vector<double>> cross(inside ? std::size_t(rhi - rlo + 1) : 0);
+    std::vector<std::vector<double>> cross(std::size_t(rhi - rlo + 1));  // empty without an inside
     if (inside)
-      for (const std::uint32_t kk : bins.links[std::size_t(blk)]) {
-        const std::size_t k = kk, l = (k + 1) % n;
-        const double ya = Y[k], yb = Y[l];
-        int j0, j1;
-        crossing_rows(k, j0, j1);
-        j0 = std::max(j0, rlo), j1 = std::min(j1, rhi);
-        for (int j = j0; j <= j1; ++j) {
-          const double y = g.yc(j);
-          if ((ya <= y) == (yb <= y)) continue;
-          cross[std::size_t(j - rlo)].push_back(X[k] + (y - ya) * (X[l] - X[k]) / (yb - ya));
-        }
-      }
+      for (const std::uint32_t k : bins.links[std::size_t(blk)]) add_crossings(X, Y, g, k, rlo, rhi, cross);
     for (int j = rlo; j <= rhi; ++j) {
-      std::vector<double> none;
-      auto& c = inside ? cross[std::size_t(j - rlo)] : none;
+      auto& c = cross[std::size_t(j - rlo)];
       std::sort(c.begin(), c.end());
       std::size_t m = 0;
       for (int i = w.i0; i <= w.i1; ++i) {

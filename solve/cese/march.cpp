@@ -326,14 +326,8 @@ void Solver::march_rows(const Level& src, Level& dst, bool to_cells, double dt,
         const double w = dt / 8;
         double* m = &mb[std::size_t(c) * nnew];
         kernels::content_balance(ib - ia, p0mb + ia, p1mb + ia, p0mt + ia, p1mt + ia, p0pb + ia, p1pb + ia,
-                                 p0pt + ia, p1pt + ia, s00 + ia, s01 + ia, s10 + ia, s11 + ia, w, m + ia);
-        // A clipped side point keeps its inner side only: the right one at i = 0, the left at nnew - 1.
-        if (clip_lo && ia == 0)
-          m[0] = (p0pb[1] - p1pb[1]) + (p0pt[1] + p1pt[1]) + w * (s10[1] + s11[1]);
-        if (clip_hi && ib == nnew && !(clip_lo && nnew - 1 == 0)) {
-          const int i = nnew - 1;
-          m[i] = (p0mb[i] - p1mb[i]) + (p0mt[i] + p1mt[i]) + w * (s00[i] + s01[i]);
-        }
+                                 p0pt + ia, p1pt + ia, s00 + ia, s01 + ia, s10 + ia, s11 + ia, w,
+                                 clip_lo && ia == 0, clip_hi && ib == nnew, m + ia);
         // Provisional U_P with the corners' mean slope for the top-face moment; corrected
         // below once the new slope is known, so that (U_P, U_x) hold exactly m.
         double* u = &dst.U[c][pd];
@@ -498,8 +492,6 @@ void Solver::march_rows(const Level& src, Level& dst, bool to_cells, double dt,
           // The common weightings written branch-free so that the loop vectorises:
           // alpha = 1: (|d+| d- + |d-| d+) / (|d-| + |d+|), 0 where both vanish.
           const double ix = 2.0 / dx, iy = 2.0 / dy;
-          // The 1e-300 only matters where both differences vanish (then 0 / 1e-300 = 0);
-          // for any |d| above 1e-284 it is lost in rounding, so the result is exact.
           if (alpha == 1.0) kernels::derivatives_alpha1(ib - ia, u + ia, upb + ia, upt + ia, ix, iy, ux + ia, uy + ia);
           else kernels::derivatives_central(ib - ia, u + ia, upb + ia, upt + ia, ix, iy, ux + ia, uy + ia);
         } else if (!ctau) {

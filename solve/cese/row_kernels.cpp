@@ -112,12 +112,13 @@ CRATER_ROW_CLONES void content_balance(int n, const double* p0mb, const double* 
                                        const double* p1mt, const double* p0pb, const double* p1pb,
                                        const double* p0pt, const double* p1pt, const double* s00,
                                        const double* s01, const double* s10, const double* s11, double w,
-                                       double* m) {
+                                       bool first_right_only, bool last_left_only, double* m) {
+  const int lo = first_right_only, hi = last_left_only;
 #pragma omp simd
   for (int i = 0; i < n; ++i) {
     const double left = (p0mb[i] - p1mb[i]) + (p0mt[i] + p1mt[i]) + w * (s00[i] + s01[i]);
     const double right = (p0pb[i + 1] - p1pb[i + 1]) + (p0pt[i + 1] + p1pt[i + 1]) + w * (s10[i + 1] + s11[i + 1]);
-    m[i] = left + right;
+    m[i] = (lo & (i == 0)) ? right : (hi & (i == n - 1)) ? left : left + right;
   }
 }
 

@@ -47,11 +47,12 @@ void content_parts(int n, const double* xs, const double* u, const double* ux, c
                    const double* G, const double* AUy, const double* BUx, const double* AUt, const double* BUt,
                    double* P0m, double* P0p, double* P1m, double* P1p, const ContentConstants& k);
 
-// The r-weighted content of a new point, left + right (march.cpp's m; a clipped side
-// point, which keeps one of the two, is set by march.cpp).
+// The r-weighted content of a new point, left + right (march.cpp's m); a clipped side point
+// keeps its inner side only: the right one at the first point where first_right_only, the
+// left one at the last where last_left_only (the first's rule wins on a one-point row).
 void content_balance(int n, const double* p0mb, const double* p1mb, const double* p0mt, const double* p1mt,
                      const double* p0pb, const double* p1pb, const double* p0pt, const double* p1pt,
                      const double* s00, const double* s01, const double* s10, const double* s11, double w,
-                     double* m);
+                     bool first_right_only, bool last_left_only, double* m);
 
 }  // namespace crater::cese::kernels

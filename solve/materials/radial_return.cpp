@@ -54,13 +54,15 @@ ReturnResult radial_return_bracketed(double sigma_trial, double G, const Strengt
   return return_by(false, sigma_trial, G, model, state, dt);
 }
 
+void return_point(const Strength& model, const ReturnBlock& b, int k, double G, double dt) {
+  YieldState st;
+  st.eps_p = b.eps_p[k], st.T = b.T[k], st.D = b.D[k], st.p = b.p[k];
+  const ReturnResult r = radial_return(b.sigma_trial[k], G, model, st, dt);
+  b.plastic[k] = r.plastic, b.dep[k] = r.dep, b.scale[k] = r.scale, b.yield[k] = r.yield;
+}
+
 void Strength::return_block(const ReturnBlock& b, double G, double dt) const {
-  for (int k = 0; k < b.n; ++k) {
-    YieldState st;
-    st.eps_p = b.eps_p[k], st.T = b.T[k], st.D = b.D[k], st.p = b.p[k];
-    const ReturnResult r = radial_return(b.sigma_trial[k], G, *this, st, dt);
-    b.plastic[k] = r.plastic, b.dep[k] = r.dep, b.scale[k] = r.scale, b.yield[k] = r.yield;
-  }
+  for (int k = 0; k < b.n; ++k) return_point(*this, b, k, G, dt);
 }
 
 }  // namespace crater::materials

@@ -28,6 +28,9 @@ ReturnResult radial_return(double sigma_trial, double G, const Strength& model,
 ReturnResult radial_return_bracketed(double sigma_trial, double G, const Strength& model,
                                      const YieldState& state, double dt);
 
+// radial_return of point k of a block (Strength::return_block), its results into the block.
+void return_point(const Strength& model, const ReturnBlock& b, int k, double G, double dt);
+
 // The root of a decreasing f in [lo, hi] (f(lo) > 0 > f(hi)) by Halley's iteration from
 // x, fd(x, f1, f2) returning f(x) with its first and second derivatives: each value narrows
 // the bracket, and a step that would leave it bisects instead (so it converges whatever the

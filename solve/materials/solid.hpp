@@ -452,18 +452,16 @@ class Solid final : public Physics {
     double se[kB], zero[kB], room[kB], p[kB], dep[kB], scale[kB], yld[kB];
     int plastic[kB];
     for (int k = 0; k < kB; ++k) zero[k] = 0.0, room[k] = k_.reference_T, p[k] = 0.0;
-    const bool pressure = strength_->uses_pressure() || damage_;
+    const bool strength_pressure = strength_->uses_pressure();
     for (int k0 = 0; k0 < n; k0 += kB) {
       const int nb = n - k0 < kB ? n - k0 : kB;
       double* sxx = U[L_.sxx] + k0;
       double* syy = U[L_.syy] + k0;
       double* sxy = U[L_.sxy] + k0;
       for (int k = 0; k < nb; ++k) se[k] = equivalent_stress(sxx[k], syy[k], sxy[k]);
-      if (pressure) {
-        const double* Ub[kMaxComponents];
-        for (int c = 0; c < L_.n; ++c) Ub[c] = U[c] + k0;
-        rows().pressures(nb, Ub, p);
-      }
+      const double* Ub[kMaxComponents];
+      for (int c = 0; c < L_.n; ++c) Ub[c] = U[c] + k0;
+      if (strength_pressure) rows().pressures(nb, Ub, p);
       ReturnBlock b;
       b.n = nb;
       b.sigma_trial = se;
@@ -506,7 +504,9 @@ class Solid final : public Physics {
       }
       if (damage_) {
         // sigma* from the returned state: sigma_m = -p, sigma_eq = the returned yield
-        // stress; the rate is the return's d eps_p / dt.
+        // stress; the rate is the return's d eps_p / dt. (p is the trial state's: the
+        // return changes s only, and p does not depend on s.)
+        if (!strength_pressure) rows().pressures(nb, Ub, p);
         double tx[kB], rate[kB], inc[kB];
         for (int k = 0; k < nb; ++k) {
           tx[k] = yld[k] > 0.0 ? -p[k] / yld[k] : 0.0;

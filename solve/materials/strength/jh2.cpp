@@ -32,7 +32,7 @@ CRATER_ROW_CLONES void jh2_returns(const Jh2Params& q, const ReturnBlock& b, dou
     int* plastic = b.plastic + k0;
     double *dep = b.dep + k0, *scale = b.scale + k0, *yield = b.yield + k0;
     double x[kBlock];
-    int active = 0;
+    int done[kBlock], active = 0;
 #pragma omp simd reduction(+ : active)
     for (int k = 0; k < nb; ++k) {
       const double xi = (p[k] + Tt) / phel, xf = p[k] / phel;
@@ -45,12 +45,10 @@ CRATER_ROW_CLONES void jh2_returns(const Jh2Params& q, const ReturnBlock& b, dou
       const int newton = pl & rated & (d0 > d1);
       plastic[k] = pl, yield[k] = ys;
       x[k] = pl ? d0 : 0.0;
+      done[k] = !newton;
       active += newton;
     }
     if (active) {
-      int done[kBlock];
-#pragma omp simd
-      for (int k = 0; k < nb; ++k) done[k] = !(plastic[k] & ((st[k] - yield[k]) / g3 > d1));
       for (int it = 0; it < 60; ++it) {
         int left = 0;
 #pragma omp simd reduction(+ : left)

@@ -6,17 +6,17 @@
 // so that each loop is built 8, 4 or 2 points wide (row_clones.hpp). The plastic points are
 // gathered first and iterate in lockstep: a point that has converged keeps its value while
 // the others finish (the block takes its slowest point's count: the point-by-point iteration
-// takes 3-4 on bench-solids' states). Points with k = (1 - beta D)(1 - T*^m) <= 0 (melted, or fully damaged
-// with beta = 1), where the yield stress does not depend on d, go to the point-by-point
-// return. Measured (bench-solids, 1 thread, AMD EPYC Zen 5, the build before and this one in
+// takes 3-4 on bench-solids' states). Points with k = (1 - beta D)(1 - T*^m) <= 0 (melted, or
+// fully damaged with beta = 1), where the yield stress does not depend on d, go to the
+// point-by-point return. Measured (bench-solids, 1 thread, AMD EPYC Zen 5, the build before and this one in
 // one run): JC+T 623 -> 360 ns per cell update (the Euler gas 82-84); the return's share of
 // the state's time 37 % (glibc's pow, exp, log and the iteration) -> 17 %.
 #include <algorithm>
 #include <cmath>
 
+#include "core/row_clones.hpp"
 #include "core/vector_math.hpp"
 #include "solve/materials/radial_return.hpp"
-#include "core/row_clones.hpp"
 #include "solve/materials/strength/johnson_cook.hpp"
 
 namespace crater::materials {
@@ -40,14 +40,15 @@ CRATER_ROW_INLINE void lockstep(const JohnsonCookParams& p_, int np, const doubl
   int done[kBlock];
   // The start (johnson_cook.hpp's plastic_increment says why): the least of the increments
   // at which one term alone takes the whole rise.
-  const double inv_n = 1.0 / n, inv_c = c != 0.0 ? 1.0 / c : 0.0, hard = B > 0.0;
+  const double inv_n = 1.0 / n, inv_c = c != 0.0 ? 1.0 / c : 0.0;
+  const int hard = B > 0.0;
 #pragma omp simd
   for (int j = 0; j < np; ++j) {
     const double rise = s[j] - ys[j];
     double x0 = rise / g3;
     const double be = e0[j] > 0.0 ? ys[j] / kk[j] - A : 0.0;
     const double xh = vmath::pow_pos((be + rise / kk[j]) / (hard ? B : 1.0), inv_n) - e0[j];
-    x0 = (hard > 0.0) & (xh > 0.0) & (xh < x0) ? xh : x0;
+    x0 = hard & (xh > 0.0) & (xh < x0) ? xh : x0;
     if constexpr (form != RateTerm::none) {
       const double xr = form == RateTerm::log ? vmath::exp(rise / (c * ys[j])) / a[j]
                                               : (vmath::pow_pos(1.0 + rise / ys[j], inv_c) - 1.0) / a[j];
@@ -181,13 +182,8 @@ CRATER_ROW_CLONES void return_points(const JohnsonCookParams& p_, bool log_form,
 void JohnsonCook::return_block(const ReturnBlock& b, double G, double dt) const {
   return_points(p_, form_ == Rate::log, b, G, dt);
   // k <= 0: the point-by-point return (its bracketed iteration).
-  for (int k = 0; k < b.n; ++k) {
-    if (b.plastic[k] != -1) continue;
-    YieldState y;
-    y.eps_p = b.eps_p[k], y.T = b.T[k], y.D = b.D[k], y.p = b.p[k];
-    const ReturnResult r = radial_return(b.sigma_trial[k], G, *this, y, dt);
-    b.plastic[k] = r.plastic, b.dep[k] = r.dep, b.scale[k] = r.scale, b.yield[k] = r.yield;
-  }
+  for (int k = 0; k < b.n; ++k)
+    if (b.plastic[k] == -1) return_point(*this, b, k, G, dt);
 }
 
 }  // namespace crater::materials
