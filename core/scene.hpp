@@ -118,6 +118,10 @@ struct InterfaceSpec {
   // front (solve/multimaterial/conservation_correction.hpp), or "budget_momentum": its
   // axial momentum defect as well.
   std::string correction = "none";
+  // Where the correction puts a step's defect among the band's vertices: "change" (in
+  // proportion to each vertex's change of that component over the step, none within two
+  // cells of an open side) or "uniform" (the same per unit volume over the whole band).
+  std::string correction_weights = "change";
 };
 
 // [cracks]: crack growth by marker loops (solve/multimaterial/cracks.hpp; the paper's

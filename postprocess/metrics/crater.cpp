@@ -189,12 +189,20 @@ MetricList crater_metrics(const RunState& s, const std::string& geometry_csv) {
   const double rear_axis = axis_height(f, rear, 1.5 * h);
   m.add("rear_bulge_mm", 1e3 * (z_rear - rear_low));
   m.add("rear_face_axis_mm", 1e3 * rear_axis);
-  // Spall: the cracks' markers, else the failed vertices.
+  // Spall: the cracks' markers, else the failed vertices, below the struck face; above it
+  // they are the lip's (its sheet fails in tension: the spall scene at 0.2 mm has 41 failed
+  // vertices 2-4 mm above the face and none below, which a spall radius would have taken).
   std::vector<std::array<double, 2>> pts;
+  long long lip_points = 0;
+  auto keep = [&](double r, double z) {
+    if (z < z_top) pts.push_back({std::max(r, 0.0), z});
+    else ++lip_points;
+  };
   for (const Front* c : t.cracks)
-    for (std::size_t k = 0; k < c->size(); ++k) pts.push_back({std::max(c->x[k], 0.0), c->y[k]});
-  const bool from_cracks = !pts.empty();
-  if (!from_cracks) pts = failed;
+    for (std::size_t k = 0; k < c->size(); ++k) keep(c->x[k], c->y[k]);
+  const bool from_cracks = !pts.empty() || lip_points > 0;
+  if (!from_cracks)
+    for (const auto& p : failed) keep(p[0], p[1]);
   double sr = kNaN, lo = kNaN, hi = kNaN;
   for (const auto& p : pts) {
     if (!(p[0] <= sr)) sr = p[0];
@@ -210,6 +218,7 @@ MetricList crater_metrics(const RunState& s, const std::string& geometry_csv) {
   m.add("ligament_mm", 1e3 * (floor_axis - hi));
   m.add("spall_opening_mm", 1e3 * (hi - lo));
   m.add_count("spall_points", (long long)pts.size());
+  m.add_count("lip_failed_points", lip_points);
   m.add("end_time_s", s.header.time);
   return m;
 }

@@ -10,7 +10,8 @@
 //   lip_height_mm, lip_radius_mm   the struck face's highest point beyond the crater
 //   rear_bulge_mm            z_rear - the lowest point of the rear face's outline
 // and the spall, from the target's cracks where it has any, else from its failed material
-// (porosity or damage at its critical value, vertices inside the body):
+// (porosity or damage at its critical value, vertices inside the body), below the struck
+// face (above it they are the lip's: lip_failed_points counts them):
 //   spall_radius_mm          largest radius of the cracks (failed vertices)
 //   spall_layer_mm           on the axis: the lowest crack (failed) point above the rear face
 //                            minus the rear face, the thickness of the spalled layer

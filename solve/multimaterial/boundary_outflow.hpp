@@ -40,6 +40,7 @@ class BoundaryOutflow {
     wall_totals_ = std::move(wall_totals);
   }
   bool any_open_side() const { return any(open_); }
+  const std::array<bool, 4>& open_sides() const { return open_; }
   bool any_wall_side() const { return any(wall_); }
 
  private:

@@ -62,11 +62,12 @@ class MultiStepper : public Stepper {
     const InterfaceSpec& f = model_->scene().interfaces;
     std::string out = "  materials:";
     for (const auto& m : model_->materials()) out += " " + m.name + " (" + m.physics->name() + ")";
-    char buf[256];
+    char buf[384];
     std::snprintf(buf, sizeof buf, "\n  interfaces: coupling %s, band %.3g cells, friction %.3g, separation %s, free surface %s, "
-                  "free-surface velocity %s, Riemann problem %s", f.coupling.c_str(), f.band_cells, f.friction,
-                  f.separation ? "on" : "off", f.free_surface.c_str(), f.free_surface_velocity.c_str(),
-                  f.riemann.c_str());
+                  "free-surface velocity %s, Riemann problem %s, correction %s%s%s", f.coupling.c_str(), f.band_cells,
+                  f.friction, f.separation ? "on" : "off", f.free_surface.c_str(), f.free_surface_velocity.c_str(),
+                  f.riemann.c_str(), f.correction.c_str(), f.correction == "none" ? "" : " weighted by ",
+                  f.correction == "none" ? "" : f.correction_weights.c_str());
     out += buf;
     const CrackSpec& cs = model_->scene().cracks;
     if (cs.enabled) {

@@ -2,15 +2,16 @@
 """Checks make spall's coarse level (h = 0.5 mm, 15 us; tests/multimaterial/spall_coarse.sh).
 
 usage: check_spall.py POST_DIR
-Bounds from the levels measured with correction = "budget_momentum" (pipelines/spall/README.md):
-crater depth 5.109 / 5.432 / 6.110 mm at h = 0.5 / 0.333 / 0.2 mm (5.116 at 0.5 mm with the
-test's checkpoints every 5 us instead of 1 us: output times clip steps), radius 3.663 / 4.379 /
-4.786 mm, rear bulge 0.374 / 0.415 / 0.501 mm; each grows with resolution, by up to 0.68 mm
-(depth), 0.72 mm (radius) and 0.086 mm (bulge) per level, so the coarse value must lie
-between its measured value less one such step and the finest level's. Conservation at this
-level: mass -0.0023 % at the end (largest along the way 0.164 %, what the correction's limit
-held back), energy -2e-12 % (largest 4.28 %), axial momentum 4e-13 % (largest 0.43 %); the
-issue's criterion is 0.1 % of mass.
+Bounds from the levels measured with correction = "budget_momentum" and its default placement
+(correction_weights = "change"; pipelines/spall/README.md): crater depth 4.866 / 5.322 / 6.092 /
+7.777 mm at h = 0.5 / 0.333 / 0.2 / 0.1 mm (4.816 at 0.5 mm with the test's checkpoints every
+5 us instead of 1 us: output times clip steps), radius 3.553 / 4.310 / 4.851 mm, rear bulge
+0.384 / 0.505 / 0.619 mm; each grows with resolution, by up to 0.77 mm (depth, 0.333 to 0.2 mm),
+0.76 mm (radius) and 0.121 mm (bulge) per level, so the coarse value must lie between its
+measured value less one such step and the value at 0.2 mm. Conservation at this level: mass
+-0.003 % at the end (largest along the way 0.0037 %), energy -3e-13 % (largest 1.8 %; 2.07 %
+with the test's checkpoints), axial momentum -2e-12 % (largest 0.85 %); the issue's criterion
+is 0.1 % of mass.
 """
 import csv
 import json
@@ -21,9 +22,9 @@ import sys
 from bounds import check_bounds, check_conservation
 
 BOUNDS = {
-    "crater_depth_mm": (5.109 - 0.68, 6.110),
-    "crater_radius_mm": (3.663 - 0.72, 4.786),
-    "rear_bulge_mm": (0.374 - 0.086, 0.501),
+    "crater_depth_mm": (4.816 - 0.77, 6.092),
+    "crater_radius_mm": (3.550 - 0.76, 4.851),
+    "rear_bulge_mm": (0.384 - 0.121, 0.619),
 }
 
 

@@ -1,0 +1,146 @@
+// The conservation correction (solve/multimaterial/conservation_correction.hpp) on a
+// hand-made step: a warm plate at rest that reaches the open side x_high, whose energy is
+// raised at one vertex beside its left face with no flow to account for it. The correction
+// must take that defect back out and close the budget; "change" takes it from the vertices
+// within two cells of the one that changed and leaves the open side alone, "uniform"
+// spreads it over the whole band, the open side's vertices included.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+
+#include "core/levelset.hpp"
+#include "core/scene.hpp"
+#include "solve/multimaterial/budgets.hpp"
+#include "solve/multimaterial/conservation_correction.hpp"
+#include "solve/multimaterial/level_sets.hpp"
+#include "solve/multimaterial/material.hpp"
+#include "solve/scheme_setup.hpp"
+
+namespace crater::multimaterial {
+namespace {
+
+// A 2 x 2 mm planar grid of 0.1 mm cells, every side open; an Al 1100 plate from x = 0.5 mm
+// to the side x = 2 mm, y from 0.5 to 1.5 mm.
+const char* kScene = R"(
+[scene]
+name = "correction"
+geometry = "planar"
+end_time = "1 us"
+[grid]
+lower = [0.0, 0.0]
+upper = ["2 mm", "2 mm"]
+cells = [20, 20]
+[solver]
+mode = "multimaterial"
+[materials.al]
+use = "al1100"
+[[body]]
+name = "plate"
+shape = "box"
+material = "al"
+lower = ["0.5 mm", "0.5 mm"]
+upper = ["2 mm", "1.5 mm"]
+)";
+
+constexpr double kH = 1e-4;
+
+Front box_front(double x0, double y0, double x1, double y1) {
+  Front f;
+  f.name = "plate", f.body = "plate";
+  const double d = 0.25 * kH;
+  auto edge = [&](double ax, double ay, double bx, double by) {
+    const int n = std::max(1, int(std::ceil(std::hypot(bx - ax, by - ay) / d)));
+    for (int k = 0; k < n; ++k) f.x.push_back(ax + (bx - ax) * k / n), f.y.push_back(ay + (by - ay) * k / n);
+  };
+  edge(x0, y0, x1, y0), edge(x1, y0, x1, y1), edge(x1, y1, x0, y1), edge(x0, y1, x0, y0);
+  return f;
+}
+
+struct WarmPlate {
+  Scene scene = parse_scene_text(kScene, "correction.toml");
+  Grid grid = scene.grid;
+  SideRules sides = SideRules::of(scheme_boundaries(scene));
+  std::vector<Material> mats = build_materials(scene, grid);
+  LevelSets ls{scene, grid, sides};
+  // The box runs a cell past the open side, as a body built to the grid's edge does.
+  std::vector<Front> fronts{box_front(5 * kH, 5 * kH, 21 * kH, 15 * kH)};
+  WarmPlate() {
+    ls.project(fronts, mats);
+    Material& m = mats[0];
+    std::vector<double> U(m.dormant.size());
+    m.physics->to_conserved(m.dormant.data(), U.data());
+    // Warm: 1e5 J/m^3 of internal energy everywhere (about 40 mK; the material stays at rest).
+    U[3] += 1e5;
+    auto& V = m.solver->vertices();
+    for (std::size_t p = 0; p < grid.node_count(); ++p)
+      for (int c = 0; c < m.physics->components(); ++c) V.U[c][p] = U[std::size_t(c)];
+  }
+};
+
+struct Outcome {
+  double residual;       // energy after the correction less before the defect (of the budget)
+  double near, far;      // |energy change| within two cells of the defect, and farther
+  double open_side;      // |energy change| of the vertices within two cells of x_high
+};
+
+Outcome run(bool by_change, int spot_i, int spot_j) {
+  WarmPlate w;
+  const Grid& g = w.grid;
+  const double eps = kHeavisideWidthCells * g.hmin();
+  ConservationCorrection corr(g, true, by_change, {false, true, false, false});
+  corr.start(w.mats);
+  const MaterialBudget before = budget_of(g, w.mats[0], w.mats[0].phi, eps);
+  auto& V = w.mats[0].solver->vertices();
+  const std::vector<double> E0 = V.U[3];
+  // The defect: 0.2 % more energy at (spot_i, spot_j) (small enough for the vertices near it to
+  // take back within their share of a step).
+  const std::size_t spot = g.node(spot_i, spot_j);
+  V.U[3][spot] *= 1.002;
+  ConservationCorrection::StepFlows f;
+  f.power = f.force_y = f.mass_out = f.energy_out = f.momentum_y_out = {0.0};
+  corr.apply(w.mats, f, 1e-9);
+  const MaterialBudget after = budget_of(g, w.mats[0], w.mats[0].phi, eps);
+  Outcome o{after.energy - before.energy, 0.0, 0.0, 0.0};
+  for (int j = 0; j <= g.cells[1]; ++j)
+    for (int i = 0; i <= g.cells[0]; ++i) {
+      const std::size_t p = g.node(i, j);
+      if (p == spot) continue;
+      const double d = std::fabs(V.U[3][p] - E0[p]);
+      (std::abs(i - spot_i) <= 2 && std::abs(j - spot_j) <= 2 ? o.near : o.far) += d;
+      if (i > g.cells[0] - 3) o.open_side += d;
+    }
+  o.residual /= before.energy;
+  return o;
+}
+
+TEST(ConservationCorrection, ChangeTakesTheDefectWhereItWasMade) {
+  // A cell inside the left face.
+  const Outcome o = run(true, 6, 10);
+  EXPECT_LT(std::fabs(o.residual), 1e-13);
+  EXPECT_GT(o.near, 0.0);
+  EXPECT_EQ(o.far, 0.0);
+  EXPECT_EQ(o.open_side, 0.0);
+}
+
+TEST(ConservationCorrection, ChangeLeavesTheOpenSideAlone) {
+  // A cell inside the lower face and a cell from the open side: taken back two cells from
+  // the side, none of the three vertex columns at the side touched.
+  const Outcome o = run(true, 19, 6);
+  EXPECT_LT(std::fabs(o.residual), 1e-13);
+  EXPECT_GT(o.near, 0.0);
+  EXPECT_EQ(o.far, 0.0);
+  EXPECT_EQ(o.open_side, 0.0);
+}
+
+TEST(ConservationCorrection, UniformSpreadsTheDefectOverTheWholeBand) {
+  const Outcome o = run(false, 6, 10);
+  EXPECT_LT(std::fabs(o.residual), 1e-13);
+  // The band is about 60 vertices, 5 of them near the defect: most of the correction lands
+  // elsewhere, the open side's vertices among them.
+  EXPECT_GT(o.far, o.near);
+  EXPECT_GT(o.open_side, 0.0);
+}
+
+}  // namespace
+}  // namespace crater::multimaterial
