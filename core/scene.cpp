@@ -317,7 +317,7 @@ void parse_multimaterial_sections(SceneTable& top, Scene& s) {
   s.interfaces.coupling = f.choice_or("coupling", {"ghost_fluid"}, "ghost_fluid");
   s.interfaces.riemann = f.choice_or("riemann", {"acoustic", "nonlinear"}, "acoustic");
   s.interfaces.correction = f.choice_or("correction", {"none", "budget", "budget_momentum"}, "none");
-  s.interfaces.correction_weights = f.choice_or("correction_weights", {"change", "uniform"}, "change");
+  s.interfaces.correction_band = f.choice_or("correction_band", {"inside", "all"}, "inside");
   s.interfaces.free_surface_velocity =
       f.choice_or("free_surface_velocity", {"extrapolated", "ghost"}, "extrapolated");
   f.finish();

@@ -118,10 +118,10 @@ struct InterfaceSpec {
   // front (solve/multimaterial/conservation_correction.hpp), or "budget_momentum": its
   // axial momentum defect as well.
   std::string correction = "none";
-  // Where the correction puts a step's defect among the band's vertices: "change" (in
-  // proportion to each vertex's change of that component over the step, none within two
-  // cells of an open side) or "uniform" (the same per unit volume over the whole band).
-  std::string correction_weights = "change";
+  // Which vertices the correction may change: "inside" (the region's own within two cells
+  // of its front, none within two cells of an open side) or "all" (every vertex the budget
+  // counts within two cells inside the front, ghosts and open sides included).
+  std::string correction_band = "inside";
 };
 
 // [cracks]: crack growth by marker loops (solve/multimaterial/cracks.hpp; the paper's

@@ -5,7 +5,8 @@
 
 namespace crater::multimaterial {
 
-MaterialBudget budget_of(const Grid& g, const Material& m, const std::vector<double>& phi, double eps) {
+MaterialBudget budget_of(const Grid& g, const Material& m, const std::vector<double>& phi, double eps,
+                         bool with_elastic) {
   std::vector<double> mx(std::size_t(g.cells[0] + 1));
   for (int i = 0; i <= g.cells[0]; ++i) mx[std::size_t(i)] = se_moment(g, 0, i);
   const auto& V = m.solver->vertices();
@@ -25,6 +26,7 @@ MaterialBudget budget_of(const Grid& g, const Material& m, const std::vector<dou
       b.energy += w * V.U[3][p];
       b.kinetic += w * 0.5 * (mu * mu + mv * mv) / rho;
       b.volume += w;
+      if (!with_elastic) continue;
       for (int c = 0; c < nc; ++c) U[c] = V.U[c][p];
       b.elastic += w * m.iface->elastic_energy(U);
     }

@@ -13,11 +13,14 @@ namespace crater::multimaterial {
 
 struct MaterialBudget {
   double mass = 0, momentum_x = 0, momentum_y = 0, energy = 0, kinetic = 0, volume = 0;
-  double elastic = 0;  // s:s/(4G), part of the internal energy (diagnostics)
+  double elastic = 0;  // s:s/(4G), part of the internal energy (diagnostics: with_elastic)
 };
 
-// Budget of m with the level set phi, smoothed Heaviside of half width eps (0: sharp).
-MaterialBudget budget_of(const Grid& g, const Material& m, const std::vector<double>& phi, double eps);
+// Budget of m with the level set phi, smoothed Heaviside of half width eps (0: sharp); the
+// elastic energy only with_elastic (a call into the material per vertex: without it the
+// spall scene's budgets and correction took 17 % of a 0.05 mm run).
+MaterialBudget budget_of(const Grid& g, const Material& m, const std::vector<double>& phi, double eps,
+                         bool with_elastic = false);
 // Per material (with its own level set, smoothed), then the total.
 std::vector<MaterialBudget> budgets(const Grid& g, const std::vector<Material>& mats);
 // Row of the log: time, cycle, then per material and the total: mass, momentum_x,

@@ -16,9 +16,6 @@ namespace {
 constexpr double kMaxMassScale = 0.05;
 // A vertex keeps at least this share of its internal energy when energy is taken out.
 constexpr double kKeepInternal = 0.5;
-// By change, the local pass: a vertex's density, axial velocity (in units of its signal
-// speed) and energy may change by at most this share in a step; the rest is spread.
-constexpr double kLocalShare = 0.005;
 // The axial velocity change of a step's momentum correction: at most this share of the
 // band's mean signal speed (about 60 m/s in aluminium); the rest waits. make spall at 0.333
 // mm: with 1e-3 the held-back momentum reached 20.9 % of the initial along the way, with
@@ -34,12 +31,6 @@ void ConservationCorrection::start(const std::vector<Material>& mats) {
   held_energy_.resize(mats.size(), 0.0);
   held_momentum_y_.resize(mats.size(), 0.0);
   for (std::size_t q = 0; q < mats.size(); ++q) start_[q] = budget_of(grid_, mats[q], mats[q].phi, eps);
-  if (!by_change_) return;
-  start_state_.resize(mats.size());
-  for (std::size_t q = 0; q < mats.size(); ++q) {
-    const auto& V = mats[q].solver->vertices();
-    start_state_[q][0] = V.U[0], start_state_[q][1] = V.U[2], start_state_[q][2] = V.U[3];
-  }
 }
 
 namespace {
@@ -48,7 +39,6 @@ namespace {
 // the band's mass, energy and axial momentum.
 struct Band {
   std::vector<std::size_t> p;
-  std::vector<int> i, j;
   std::vector<double> w;
   double M = 0.0, E = 0.0, P = 0.0;
 };
@@ -72,14 +62,12 @@ double add_axial_velocity(cese::Level& V, std::size_t p, double dv) {
 }
 
 // Adds the energy density d at vertex p, limited so that the vertex keeps kKeepInternal of
-// its internal energy (and, share > 0, changes by at most that share of its energy) and
-// stays admissible; returns what it added.
-double add_energy(const Physics& ph, cese::Level& V, int nc, std::size_t p, double d, double share) {
+// its internal energy and stays admissible; returns what it added.
+double add_energy(const Physics& ph, cese::Level& V, int nc, std::size_t p, double d) {
   const double rho = V.U[0][p];
   const double kin = 0.5 * (V.U[1][p] * V.U[1][p] + V.U[2][p] * V.U[2][p]) / rho;
   const double internal = V.U[3][p] - kin;
   if (d < 0.0) d = std::max(d, -kKeepInternal * std::max(internal, 0.0));
-  if (share > 0.0) d = std::clamp(d, -share * std::max(V.U[3][p], 0.0), share * std::max(V.U[3][p], 0.0));
   if (d == 0.0) return 0.0;
   double U[kMaxComponents];
   const double* pu[kMaxComponents];
@@ -120,23 +108,21 @@ void ConservationCorrection::apply(std::vector<Material>& mats, const StepFlows&
     double dE = start_[q].energy + fl.power[q] * dt - fl.energy_out[q] - now.energy + held_energy_[q];
     double dP = start_[q].momentum_y + fl.force_y[q] * dt - fl.momentum_y_out[q] - now.momentum_y +
                 held_momentum_y_[q];
-    // The band: vertices the budget counts that lie within two cells inside the front; by
-    // change only the region's own (a ghost's change is the fill's, and what a ghost were
-    // given the next fill would take away), none within two cells of an open side (what
-    // crosses it is the outflow's: uniformly over the whole band, the spall scene at 0.2 mm
-    // put 1.97 g through its sides and drew 169 J, 21 % of the impact's energy, in).
+    // The band: vertices the budget counts that lie within two cells inside the front. Inside
+    // (the default) only the region's own (the next fill overwrites what a ghost were given),
+    // none within two cells of an open side (what crosses it is the outflow's).
     Band b;
     for (int j = 0; j <= g.cells[1]; ++j) {
       const double my = se_moment(g, 1, j);
-      if (by_change_ && ((open_[2] && j < 3) || (open_[3] && j > g.cells[1] - 3))) continue;
+      if (inside_ && ((open_[2] && j < 3) || (open_[3] && j > g.cells[1] - 3))) continue;
       for (int i = 0; i <= g.cells[0]; ++i) {
-        if (by_change_ && ((open_[0] && i < 3) || (open_[1] && i > g.cells[0] - 3))) continue;
+        if (inside_ && ((open_[0] && i < 3) || (open_[1] && i > g.cells[0] - 3))) continue;
         const std::size_t p = g.node(i, j);
         const double ph = m.phi[p];
-        if (!(ph > -inner && ph < (by_change_ ? 0.0 : eps))) continue;
+        if (!(ph > -inner && ph < (inside_ ? 0.0 : eps))) continue;
         const double w = mx[std::size_t(i)] * my * heaviside(-ph, eps);
         if (w <= 0.0) continue;
-        b.p.push_back(p), b.i.push_back(i), b.j.push_back(j), b.w.push_back(w);
+        b.p.push_back(p), b.w.push_back(w);
         b.M += w * V.U[0][p], b.E += w * V.U[3][p], b.P += w * V.U[2][p];
       }
     }
@@ -145,70 +131,17 @@ void ConservationCorrection::apply(std::vector<Material>& mats, const StepFlows&
       continue;
     }
     const std::size_t nb = b.p.size();
-    // By change, per component (density, axial momentum, energy): a vertex's weight is the
-    // largest change of that component over the step among the region's vertices within
-    // two cells of it, so that the defect lands where the step moved the material, spread
-    // over a few cells rather than on the one vertex that moved most.
-    std::array<std::vector<double>, 3> act;
-    std::array<double, 3> act_sum{};
-    if (by_change_) {
-      static constexpr int kComp[3] = {0, 2, 3};
-      for (int k = 0; k < 3; ++k) {
-        const auto& U = V.U[std::size_t(kComp[k])];
-        const auto& U0 = start_state_[q][std::size_t(k)];
-        auto& a = act[std::size_t(k)];
-        a.assign(nb, 0.0);
-        for (std::size_t n = 0; n < nb; ++n) {
-          double mxa = 0.0;
-          for (int dj = -2; dj <= 2; ++dj)
-            for (int di = -2; di <= 2; ++di) {
-              const int ii = b.i[n] + di, jj = b.j[n] + dj;
-              if (ii < 0 || jj < 0 || ii > g.cells[0] || jj > g.cells[1]) continue;
-              const std::size_t r = g.node(ii, jj);
-              if (m.phi[r] < 0.0) mxa = std::max(mxa, std::fabs(U[r] - U0[r]));
-            }
-          a[n] = mxa;
-          act_sum[std::size_t(k)] += b.w[n] * mxa;
-        }
-      }
-    }
-    // Mass: scale each vertex's state by 1 + f (velocity, specific energies kept). By change
-    // first each vertex's share (at most kMaxMassScale), then what that left uniformly.
+    // Mass: scale the band's states by 1 + f (velocity, specific energies kept).
     double M = b.M;
-    auto uniform_mass = [&](double defect) {
-      const double f = std::clamp(defect / M, -kMaxMassScale, kMaxMassScale);
-      for (std::size_t p : b.p) scale_state(V, nc, p, f);
-      dE -= f * b.E;
-      dP -= f * b.P;
-      return f;
-    };
-    if (!by_change_) {
-      const double f = uniform_mass(dM);
-      held_mass_[q] = dM - f * M;
-      M *= 1.0 + f;
-    } else {
-      double applied = 0.0, E_f = 0.0, P_f = 0.0;
-      const double lm = act_sum[0] > 0.0 ? dM / act_sum[0] : 0.0;
-      for (std::size_t n = 0; n < nb; ++n) {
-        const std::size_t p = b.p[n];
-        const double rho = V.U[0][p];
-        const double f = std::clamp(lm * act[0][n] / rho, -kLocalShare, kLocalShare);
-        if (f == 0.0) continue;
-        applied += b.w[n] * f * rho, E_f += b.w[n] * f * V.U[3][p], P_f += b.w[n] * f * V.U[2][p];
-        scale_state(V, nc, p, f);
-      }
-      dE -= E_f, dP -= P_f;
-      b.E += E_f, b.P += P_f, M += applied;
-      const double f = uniform_mass(dM - applied);
-      held_mass_[q] = dM - applied - f * M;
-      M *= 1.0 + f;
-      b.E *= 1.0 + f, b.P *= 1.0 + f;
-    }
-    // Axial momentum: an axial velocity change, its kinetic energy added to the energy (the
-    // internal energy kept; the energy correction below sees it). Uniform: one dv for the
-    // band, at most kMaxVelocityStep of the band's mean signal speed; by change first each
-    // vertex's share over its density (at most that share of its own signal speed), then
-    // what that left uniformly.
+    const double f = std::clamp(dM / M, -kMaxMassScale, kMaxMassScale);
+    for (std::size_t p : b.p) scale_state(V, nc, p, f);
+    held_mass_[q] = dM - f * M;
+    dE -= f * b.E;
+    dP -= f * b.P;
+    M *= 1.0 + f;
+    // Axial momentum: a uniform axial velocity change dv of the band, at most
+    // kMaxVelocityStep of its mean signal speed, its kinetic energy added to the energy (the
+    // internal energy kept; the energy correction below sees it).
     if (!momentum_) {
       held_momentum_y_[q] = 0.0;
     } else {
@@ -216,37 +149,18 @@ void ConservationCorrection::apply(std::vector<Material>& mats, const StepFlows&
       double cw = 0.0;
       for (std::size_t n = 0; n < nb; ++n) cw += b.w[n] * V.U[0][b.p[n]] * sb[n];
       const double cap = kMaxVelocityStep * cw / M;
-      double local = 0.0, dK = 0.0;
-      if (by_change_ && act_sum[1] > 0.0) {
-        const double lp = dP / act_sum[1];
-        for (std::size_t n = 0; n < nb; ++n) {
-          const std::size_t p = b.p[n];
-          const double rho = V.U[0][p], cap_n = kLocalShare * sb[n];
-          const double dv = std::clamp(lp * act[1][n] / rho, -cap_n, cap_n);
-          if (dv == 0.0) continue;
-          local += b.w[n] * rho * dv;
-          dK += b.w[n] * add_axial_velocity(V, p, dv);
-        }
-      }
-      const double rest = dP - local;
-      const double dv = std::clamp(rest / M, -cap, cap);
+      const double dv = std::clamp(dP / M, -cap, cap);
+      double dK = 0.0;
       for (std::size_t n = 0; n < nb && dv != 0.0; ++n) dK += b.w[n] * add_axial_velocity(V, b.p[n], dv);
-      held_momentum_y_[q] = rest - dv * M;
+      held_momentum_y_[q] = dP - dv * M;
       dE -= dK;
     }
-    // Energy: a change of internal energy, each vertex keeping kKeepInternal of its internal
-    // energy and staying admissible. Uniform per unit mass; by change first each vertex's
-    // share (changing by at most kLocalShare of its energy), then what that left uniformly.
-    double local = 0.0, spread = 0.0;
-    if (by_change_ && act_sum[2] > 0.0) {
-      const double le = dE / act_sum[2];
-      for (std::size_t n = 0; n < nb; ++n)
-        local += b.w[n] * add_energy(*m.physics, V, nc, b.p[n], le * act[2][n], kLocalShare);
-    }
-    const double de = (dE - local) / M;
-    for (std::size_t n = 0; n < nb; ++n)
-      spread += b.w[n] * add_energy(*m.physics, V, nc, b.p[n], V.U[0][b.p[n]] * de, 0.0);
-    held_energy_[q] = dE - local - spread;
+    // Energy: a uniform change of specific internal energy, each vertex keeping
+    // kKeepInternal of its internal energy and staying admissible.
+    const double de = dE / M;
+    double applied = 0.0;
+    for (std::size_t n = 0; n < nb; ++n) applied += b.w[n] * add_energy(*m.physics, V, nc, b.p[n], V.U[0][b.p[n]] * de);
+    held_energy_[q] = dE - applied;
   }
 }
 

@@ -28,16 +28,18 @@
 // (rod + wall -2.025 against -1.976 kg m/s at 80 us, the excess growing from 8 us on as the
 // rod deforms), a spurious push that shortened it. The radial momentum is not conserved in r-z (the
 // hoop stress) and is left alone.
-// Where the defect goes ([interfaces] correction_weights): "uniform" spreads it over the
-// whole band alike, the far faces of a body and its faces on open sides included: the
-// spall scene at 0.2 mm then drew 169 J (21 % of the impact's energy) in through its open
-// sides and put 1.97 g out, the plate's far band cooled into tension. "change" (default)
-// takes only the region's own vertices, none within two cells of an open side, and puts
-// each component's defect first where that component changed over the step (the largest
-// change within two cells of the vertex), at most kLocalShare of a vertex's density, signal
-// speed or energy a step, then what that left uniformly: the same scene closes its energy
-// within 0.1 % along the way (0.82 % uniform) with 6 J through the sides. A larger local share
-// (5 %) stopped the 0.2 and 0.1 mm levels in the lip's thin sheet.
+// Where the defect goes ([interfaces] correction_band): "all" spreads it over every vertex
+// the budget counts within two cells inside the front, ghosts and the body's faces on open
+// sides included: the spall scene (a plate filling the grid's radius to its open side) then
+// drew 169 J (21 % of the impact's 793 J) in through the open sides and let 1.97 g of plate
+// out at 0.2 mm, 380 J and 4.5 g at 0.05 mm, the budget closing only because it counted both.
+// "inside" (default) takes only the region's own vertices (the next fill overwrites what a
+// ghost were given) and none within two cells of an open side: 4-6 J and 0.37-0.87 g through
+// the sides at 0.5-0.1 mm, the energy within 0.07 % along the way at 0.05 mm. Putting the
+// defect first where the step changed the material (each vertex's share by its change, at
+// most 0.5 % of its state a step) closed the energy along the way ten times better at 0.333-
+// 0.1 mm but pushed the 0.05 mm level's thin lip sheet into inadmissible states (a million
+// positivity fallbacks, +28 % of the energy from nowhere at 12.5 us): not kept.
 #include <array>
 #include <vector>
 
@@ -50,12 +52,11 @@ namespace crater::multimaterial {
 class ConservationCorrection {
  public:
   // momentum: correct the axial momentum too ([interfaces] correction = "budget_momentum").
-  // by_change ([interfaces] correction_weights = "change"): each component's defect put
-  // where that component changed over the step, and nowhere within two cells of an open
-  // side (open_sides, in the order x_low, x_high, y_low, y_high); otherwise uniformly over
-  // the band.
-  ConservationCorrection(const Grid& g, bool momentum, bool by_change = false, std::array<bool, 4> open_sides = {})
-      : grid_(g), momentum_(momentum), by_change_(by_change), open_(open_sides) {}
+  // inside ([interfaces] correction_band = "inside"): only the region's own vertices, none
+  // within two cells of an open side (open_sides, in the order x_low, x_high, y_low,
+  // y_high); otherwise every vertex within the band.
+  ConservationCorrection(const Grid& g, bool momentum, bool inside = false, std::array<bool, 4> open_sides = {})
+      : grid_(g), momentum_(momentum), inside_(inside), open_(open_sides) {}
   // At the start of the step (before the coupling): each material's content.
   void start(const std::vector<Material>& mats);
   // After the fronts moved and their level sets were formed: the expected content from the
@@ -74,12 +75,9 @@ class ConservationCorrection {
  private:
   Grid grid_;
   bool momentum_ = false;
-  bool by_change_ = false;
+  bool inside_ = false;
   std::array<bool, 4> open_{};
   std::vector<MaterialBudget> start_;
-  // by_change_: per material the density, axial momentum and total energy at the start of
-  // the step (every vertex), against which apply() measures each vertex's change.
-  std::vector<std::array<std::vector<double>, 3>> start_state_;
   std::vector<double> held_mass_, held_energy_, held_momentum_y_;
 };
 

@@ -56,7 +56,7 @@ void StepDiagnostics::after_step(const std::vector<Material>& mats, const std::v
   const double heps = kHeavisideWidthCells * g.hmin();
   for (std::size_t q = 0; q < mats.size(); ++q) {
     const Material& m = mats[q];
-    const MaterialBudget b = budget_of(g, m, m.phi, heps), bs = budget_of(g, m, m.phi, 0.0);
+    const MaterialBudget b = budget_of(g, m, m.phi, heps, true), bs = budget_of(g, m, m.phi, 0.0);
     double vpoly = 0.0;  // int x dA = sum over links of dy (x0^2 + x0 x1 + x1^2) / 6
     for (const auto& f : fronts)
       for (int bd : m.bodies)

@@ -18,7 +18,7 @@ MultiModel::MultiModel(const Scene& scene)
   if (scene.diagnostics.step_budgets) diagnostics_ = std::make_unique<StepDiagnostics>(scene, grid_);
   if (scene.interfaces.correction == "budget" || scene.interfaces.correction == "budget_momentum")
     correction_ = std::make_unique<ConservationCorrection>(grid_, scene.interfaces.correction == "budget_momentum",
-                                                           scene.interfaces.correction_weights == "change",
+                                                           scene.interfaces.correction_band == "inside",
                                                            outflow_.open_sides());
   if (scene.cracks.enabled) {
     // Model only what the scene requires: cracks need a material that can fail.

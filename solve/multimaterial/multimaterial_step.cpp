@@ -66,8 +66,8 @@ class MultiStepper : public Stepper {
     std::snprintf(buf, sizeof buf, "\n  interfaces: coupling %s, band %.3g cells, friction %.3g, separation %s, free surface %s, "
                   "free-surface velocity %s, Riemann problem %s, correction %s%s%s", f.coupling.c_str(), f.band_cells,
                   f.friction, f.separation ? "on" : "off", f.free_surface.c_str(), f.free_surface_velocity.c_str(),
-                  f.riemann.c_str(), f.correction.c_str(), f.correction == "none" ? "" : " weighted by ",
-                  f.correction == "none" ? "" : f.correction_weights.c_str());
+                  f.riemann.c_str(), f.correction.c_str(), f.correction == "none" ? "" : " over band ",
+                  f.correction == "none" ? "" : f.correction_band.c_str());
     out += buf;
     const CrackSpec& cs = model_->scene().cracks;
     if (cs.enabled) {

@@ -3,20 +3,18 @@
 plugging_coarse.sh).
 
 usage: check_plugging.py OUT
-Bounds from the levels measured with correction = "budget_momentum" and its default placement
-(correction_weights = "change"; pipelines/plugging/README.md): residual velocity 149.9 /
-185.4 m/s at h = 0.5 / 0.25 mm, plug 14.94 / 15.04 g at 192.3 / 201.8 m/s, separated at 130 /
-100 us (checkpoints every 10 us). The test writes checkpoints every 20 us (output times clip
-steps): 149.2 m/s, 15.31 g, separated at 140 us. The residual velocity grows with resolution
-by 35.5 m/s from 0.5 to 0.25 mm, so the coarse value must lie between its measured value less
-one such step and the finer level's; the plug's mass moves by 0.10 g from level to level and by
-0.37 g with the output interval, so it must lie within one level's step of the values measured
-at 0.5 mm (14.94-15.31 g); the plug must have separated within one output interval of the
-measured 140 us; the projectile's velocity has settled (crater-post's residual_settled; its
-range over the quietest window after the separation is 0.09 m/s with checkpoints every 10 us,
-1.2 m/s with the test's). Conservation at this level: mass +0.012 % at the end
-(largest 0.019 %), energy +0.067 %, axial momentum 0 (largest 0.019 %); the issue's criterion
-is 0.1 % of mass.
+Bounds from the levels measured with correction = "budget_momentum" and its default band
+(correction_band = "inside"; pipelines/plugging/README.md): residual velocity 147.1 / 180.6 m/s
+at h = 0.5 / 0.25 mm, plug 14.88 / 17.72 g at 154.4 / 183.8 m/s, separated by 100 us at both
+(checkpoints every 10 us). The test writes checkpoints every 20 us (output times clip steps):
+151.1 m/s, 15.49 g, separated by 120 us. Both grow with resolution, the residual velocity by
+33.5 m/s and the plug by 2.84 g from 0.5 to 0.25 mm, so the coarse value must lie between its
+measured value less one such step and the finer level's; the plug must have separated within
+one output interval of the measured 120 us; the projectile's velocity has settled
+(crater-post's residual_settled; its range over the quietest window after the separation is
+0.14 m/s with checkpoints every 10 us, 0.11 m/s with the test's). Conservation at this level:
+mass +0.013 % at the end (largest 0.018 %), energy +0.050 % (largest 0.18 %), axial momentum 0;
+the issue's criterion is 0.1 % of mass.
 """
 import csv
 import json
@@ -27,8 +25,8 @@ import sys
 from bounds import check_bounds, check_conservation
 
 BOUNDS = {
-    "residual_velocity_m_s": (149.2 - 35.5, 185.4),
-    "plug_mass_g": (14.94 - 0.10, 15.31 + 0.10),
+    "residual_velocity_m_s": (151.1 - 33.5, 180.6),
+    "plug_mass_g": (15.49 - 2.84, 17.72),
 }
 
 
@@ -44,8 +42,8 @@ def main():
         fails.append("the residual velocity has not settled (range %s m/s)" % m.get("residual_range_m_s"))
     if m.get("projectile_left_grid"):
         fails.append("the projectile left the grid before the end")
-    if not (isinstance(m.get("plug_separation_time_us"), (int, float)) and m["plug_separation_time_us"] <= 160):
-        fails.append("plug separated at %s us, not by 160 us" % m.get("plug_separation_time_us"))
+    if not (isinstance(m.get("plug_separation_time_us"), (int, float)) and m["plug_separation_time_us"] <= 140):
+        fails.append("plug separated at %s us, not by 140 us" % m.get("plug_separation_time_us"))
     check_bounds(m, BOUNDS, fails)
     c = m["conservation"]
     check_conservation(c, {"mass_pct": 0.1, "mass_pct_max_abs": 0.1, "energy_pct": 0.5, "momentum_z_pct": 1e-6}, fails)

@@ -2,16 +2,15 @@
 """Checks make spall's coarse level (h = 0.5 mm, 15 us; tests/multimaterial/spall_coarse.sh).
 
 usage: check_spall.py POST_DIR
-Bounds from the levels measured with correction = "budget_momentum" and its default placement
-(correction_weights = "change"; pipelines/spall/README.md): crater depth 4.866 / 5.322 / 6.092 /
-7.777 mm at h = 0.5 / 0.333 / 0.2 / 0.1 mm (4.816 at 0.5 mm with the test's checkpoints every
-5 us instead of 1 us: output times clip steps), radius 3.553 / 4.310 / 4.851 mm, rear bulge
-0.384 / 0.505 / 0.619 mm; each grows with resolution, by up to 0.77 mm (depth, 0.333 to 0.2 mm),
-0.76 mm (radius) and 0.121 mm (bulge) per level, so the coarse value must lie between its
-measured value less one such step and the value at 0.2 mm. Conservation at this level: mass
--0.003 % at the end (largest along the way 0.0037 %), energy -3e-13 % (largest 1.8 %; 2.07 %
-with the test's checkpoints), axial momentum -2e-12 % (largest 0.85 %); the issue's criterion
-is 0.1 % of mass.
+Bounds from the levels measured with correction = "budget_momentum" and its default band
+(correction_band = "inside"; pipelines/spall/README.md): crater depth 5.011 / 5.253 / 5.904 mm
+at h = 0.5 / 0.333 / 0.2 mm (5.015 at 0.5 mm with the test's checkpoints every 5 us instead of
+1 us: output times clip steps), radius 3.576 / 4.258 / 4.672 mm, rear bulge 0.424 / 0.480 /
+0.575 mm; each grows with resolution, by up to 0.65 mm (depth), 0.68 mm (radius) and 0.095 mm
+(bulge) per level, so the coarse value must lie between its measured value less one such step
+and the value at 0.2 mm. Conservation at this level: mass -3e-13 % at the end (largest 9e-13 %;
+0.008 % with the test's checkpoints), energy 0.002 % (largest 2.3 %; 3.8 %), axial momentum
+2e-13 % (largest 0.47 %); the issue's criterion is 0.1 % of mass.
 """
 import csv
 import json
@@ -22,9 +21,9 @@ import sys
 from bounds import check_bounds, check_conservation
 
 BOUNDS = {
-    "crater_depth_mm": (4.816 - 0.77, 6.092),
-    "crater_radius_mm": (3.550 - 0.76, 4.851),
-    "rear_bulge_mm": (0.384 - 0.121, 0.619),
+    "crater_depth_mm": (5.015 - 0.65, 5.904),
+    "crater_radius_mm": (3.569 - 0.68, 4.672),
+    "rear_bulge_mm": (0.424 - 0.095, 0.575),
 }
 
 

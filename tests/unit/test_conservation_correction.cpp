@@ -1,9 +1,8 @@
 // The conservation correction (solve/multimaterial/conservation_correction.hpp) on a
 // hand-made step: a warm plate at rest that reaches the open side x_high, whose energy is
 // raised at one vertex beside its left face with no flow to account for it. The correction
-// must take that defect back out and close the budget; "change" takes it from the vertices
-// within two cells of the one that changed and leaves the open side alone, "uniform"
-// spreads it over the whole band, the open side's vertices included.
+// must take that defect back out and close the budget; its "inside" band leaves the ghosts
+// and the vertices within two cells of the open side alone, "all" changes them too.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -79,66 +78,54 @@ struct WarmPlate {
 };
 
 struct Outcome {
-  double residual;       // energy after the correction less before the defect (of the budget)
-  double near, far;      // |energy change| within two cells of the defect, and farther
-  double open_side;      // |energy change| of the vertices within two cells of x_high
+  double residual;   // energy after the correction less before the defect (of the budget)
+  double inside;     // |energy change| of the region's vertices away from the open side
+  double ghosts;     // |energy change| of the vertices outside the region
+  double open_side;  // |energy change| of the region's vertices within two cells of x_high
 };
 
-Outcome run(bool by_change, int spot_i, int spot_j) {
+Outcome run(bool inside) {
   WarmPlate w;
   const Grid& g = w.grid;
   const double eps = kHeavisideWidthCells * g.hmin();
-  ConservationCorrection corr(g, true, by_change, {false, true, false, false});
+  ConservationCorrection corr(g, true, inside, {false, true, false, false});
   corr.start(w.mats);
   const MaterialBudget before = budget_of(g, w.mats[0], w.mats[0].phi, eps);
   auto& V = w.mats[0].solver->vertices();
   const std::vector<double> E0 = V.U[3];
-  // The defect: 0.2 % more energy at (spot_i, spot_j) (small enough for the vertices near it to
-  // take back within their share of a step).
-  const std::size_t spot = g.node(spot_i, spot_j);
+  // The defect: 0.2 % more energy at (6, 10), a cell inside the left face.
+  const std::size_t spot = g.node(6, 10);
   V.U[3][spot] *= 1.002;
   ConservationCorrection::StepFlows f;
   f.power = f.force_y = f.mass_out = f.energy_out = f.momentum_y_out = {0.0};
   corr.apply(w.mats, f, 1e-9);
   const MaterialBudget after = budget_of(g, w.mats[0], w.mats[0].phi, eps);
-  Outcome o{after.energy - before.energy, 0.0, 0.0, 0.0};
+  Outcome o{(after.energy - before.energy) / before.energy, 0.0, 0.0, 0.0};
   for (int j = 0; j <= g.cells[1]; ++j)
     for (int i = 0; i <= g.cells[0]; ++i) {
       const std::size_t p = g.node(i, j);
       if (p == spot) continue;
       const double d = std::fabs(V.U[3][p] - E0[p]);
-      (std::abs(i - spot_i) <= 2 && std::abs(j - spot_j) <= 2 ? o.near : o.far) += d;
-      if (i > g.cells[0] - 3) o.open_side += d;
+      if (!(w.mats[0].phi[p] < 0.0)) o.ghosts += d;
+      else if (i > g.cells[0] - 3) o.open_side += d;
+      else o.inside += d;
     }
-  o.residual /= before.energy;
   return o;
 }
 
-TEST(ConservationCorrection, ChangeTakesTheDefectWhereItWasMade) {
-  // A cell inside the left face.
-  const Outcome o = run(true, 6, 10);
+TEST(ConservationCorrection, InsideLeavesGhostsAndTheOpenSideAlone) {
+  const Outcome o = run(true);
   EXPECT_LT(std::fabs(o.residual), 1e-13);
-  EXPECT_GT(o.near, 0.0);
-  EXPECT_EQ(o.far, 0.0);
+  EXPECT_GT(o.inside, 0.0);
+  EXPECT_EQ(o.ghosts, 0.0);
   EXPECT_EQ(o.open_side, 0.0);
 }
 
-TEST(ConservationCorrection, ChangeLeavesTheOpenSideAlone) {
-  // A cell inside the lower face and a cell from the open side: taken back two cells from
-  // the side, none of the three vertex columns at the side touched.
-  const Outcome o = run(true, 19, 6);
+TEST(ConservationCorrection, AllChangesGhostsAndTheOpenSideToo) {
+  const Outcome o = run(false);
   EXPECT_LT(std::fabs(o.residual), 1e-13);
-  EXPECT_GT(o.near, 0.0);
-  EXPECT_EQ(o.far, 0.0);
-  EXPECT_EQ(o.open_side, 0.0);
-}
-
-TEST(ConservationCorrection, UniformSpreadsTheDefectOverTheWholeBand) {
-  const Outcome o = run(false, 6, 10);
-  EXPECT_LT(std::fabs(o.residual), 1e-13);
-  // The band is about 60 vertices, 5 of them near the defect: most of the correction lands
-  // elsewhere, the open side's vertices among them.
-  EXPECT_GT(o.far, o.near);
+  EXPECT_GT(o.inside, 0.0);
+  EXPECT_GT(o.ghosts, 0.0);
   EXPECT_GT(o.open_side, 0.0);
 }
 
