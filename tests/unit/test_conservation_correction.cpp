@@ -15,56 +15,21 @@
 #include "solve/multimaterial/level_sets.hpp"
 #include "solve/multimaterial/material.hpp"
 #include "solve/scheme_setup.hpp"
+#include "tests/unit/plate_scene.hpp"
 
 namespace crater::multimaterial {
 namespace {
 
 // A 2 x 2 mm planar grid of 0.1 mm cells, every side open; an Al 1100 plate from x = 0.5 mm
 // to the side x = 2 mm, y from 0.5 to 1.5 mm.
-const char* kScene = R"(
-[scene]
-name = "correction"
-geometry = "planar"
-end_time = "1 us"
-[grid]
-lower = [0.0, 0.0]
-upper = ["2 mm", "2 mm"]
-cells = [20, 20]
-[solver]
-mode = "multimaterial"
-[materials.al]
-use = "al1100"
-[[body]]
-name = "plate"
-shape = "box"
-material = "al"
-lower = ["0.5 mm", "0.5 mm"]
-upper = ["2 mm", "1.5 mm"]
-)";
+const std::string kScene = test::plate_scene("correction", "[\"0.5 mm\", \"0.5 mm\"]", "[\"2 mm\", \"1.5 mm\"]");
 
-constexpr double kH = 1e-4;
+constexpr double kH = test::kPlateCell;
 
-Front box_front(double x0, double y0, double x1, double y1) {
-  Front f;
-  f.name = "plate", f.body = "plate";
-  const double d = 0.25 * kH;
-  auto edge = [&](double ax, double ay, double bx, double by) {
-    const int n = std::max(1, int(std::ceil(std::hypot(bx - ax, by - ay) / d)));
-    for (int k = 0; k < n; ++k) f.x.push_back(ax + (bx - ax) * k / n), f.y.push_back(ay + (by - ay) * k / n);
-  };
-  edge(x0, y0, x1, y0), edge(x1, y0, x1, y1), edge(x1, y1, x0, y1), edge(x0, y1, x0, y0);
-  return f;
-}
-
-struct WarmPlate {
-  Scene scene = parse_scene_text(kScene, "correction.toml");
-  Grid grid = scene.grid;
-  SideRules sides = SideRules::of(scheme_boundaries(scene));
-  std::vector<Material> mats = build_materials(scene, grid);
-  LevelSets ls{scene, grid, sides};
-  // The box runs a cell past the open side, as a body built to the grid's edge does.
-  std::vector<Front> fronts{box_front(5 * kH, 5 * kH, 21 * kH, 15 * kH)};
-  WarmPlate() {
+// The box runs a cell past the open side, as a body built to the grid's edge does.
+struct WarmPlate : test::PlateState {
+  WarmPlate()
+      : PlateState(kScene, "correction.toml", test::box_front(5 * kH, 5 * kH, 21 * kH, 15 * kH, "plate", false)) {
     ls.project(fronts, mats);
     Material& m = mats[0];
     std::vector<double> U(m.dormant.size());
@@ -113,21 +78,24 @@ Outcome run(bool inside) {
   return o;
 }
 
-TEST(ConservationCorrection, InsideLeavesGhostsAndTheOpenSideAlone) {
-  const Outcome o = run(true);
+// The budget closes either way; the region's vertices away from the open side take the
+// defect, and the ghosts and the open side's vertices take some of it only with "all".
+void expect_placement(bool inside) {
+  const Outcome o = run(inside);
   EXPECT_LT(std::fabs(o.residual), 1e-13);
   EXPECT_GT(o.inside, 0.0);
-  EXPECT_EQ(o.ghosts, 0.0);
-  EXPECT_EQ(o.open_side, 0.0);
+  if (inside) {
+    EXPECT_EQ(o.ghosts, 0.0);
+    EXPECT_EQ(o.open_side, 0.0);
+  } else {
+    EXPECT_GT(o.ghosts, 0.0);
+    EXPECT_GT(o.open_side, 0.0);
+  }
 }
 
-TEST(ConservationCorrection, AllChangesGhostsAndTheOpenSideToo) {
-  const Outcome o = run(false);
-  EXPECT_LT(std::fabs(o.residual), 1e-13);
-  EXPECT_GT(o.inside, 0.0);
-  EXPECT_GT(o.ghosts, 0.0);
-  EXPECT_GT(o.open_side, 0.0);
-}
+TEST(ConservationCorrection, InsideLeavesGhostsAndTheOpenSideAlone) { expect_placement(true); }
+
+TEST(ConservationCorrection, AllChangesGhostsAndTheOpenSideToo) { expect_placement(false); }
 
 }  // namespace
 }  // namespace crater::multimaterial

@@ -19,60 +19,22 @@
 #include "solve/multimaterial/level_sets.hpp"
 #include "solve/multimaterial/material.hpp"
 #include "solve/scheme_setup.hpp"
+#include "tests/unit/plate_scene.hpp"
 
 namespace crater::multimaterial {
 namespace {
 
 // A 2 x 2 mm planar grid of 0.1 mm cells, an Al 1100 plate with void growth from 0.2 to
 // 1.8 mm both ways, at rest.
-const char* kScene = R"(
-[scene]
-name = "cracks"
-geometry = "planar"
-end_time = "1 us"
-[grid]
-lower = [0.0, 0.0]
-upper = ["2 mm", "2 mm"]
-cells = [20, 20]
-[solver]
-mode = "multimaterial"
-[cracks]
-enabled = true
-[materials.al]
-use = "al1100"
-[materials.al.damage]
-enabled = true
-[[body]]
-name = "plate"
-shape = "box"
-material = "al"
-lower = ["0.2 mm", "0.2 mm"]
-upper = ["1.8 mm", "1.8 mm"]
-)";
+const std::string kScene = test::plate_scene("cracks", "[\"0.2 mm\", \"0.2 mm\"]", "[\"1.8 mm\", \"1.8 mm\"]",
+                                             "[cracks]\nenabled = true\n[materials.al.damage]\nenabled = true\n");
 
-constexpr double kH = 1e-4;
+constexpr double kH = test::kPlateCell;
+using test::box_front;
 
-Front box_front(double x0, double y0, double x1, double y1, const std::string& name, bool crack) {
-  Front f;
-  f.name = name, f.body = "plate", f.crack = crack;
-  const double d = 0.25 * kH;
-  auto edge = [&](double ax, double ay, double bx, double by) {
-    const int n = std::max(1, int(std::ceil(std::hypot(bx - ax, by - ay) / d)));
-    for (int k = 0; k < n; ++k) f.x.push_back(ax + (bx - ax) * k / n), f.y.push_back(ay + (by - ay) * k / n);
-  };
-  edge(x0, y0, x1, y0), edge(x1, y0, x1, y1), edge(x1, y1, x0, y1), edge(x0, y1, x0, y0);
-  return f;
-}
-
-struct Plate {
-  Scene scene = parse_scene_text(kScene, "cracks.toml");
-  Grid grid = scene.grid;
-  SideRules sides = SideRules::of(scheme_boundaries(scene));
-  std::vector<Material> mats = build_materials(scene, grid);
-  LevelSets ls{scene, grid, sides};
-  std::vector<Front> fronts{box_front(2 * kH, 2 * kH, 18 * kH, 18 * kH, "plate", false)};
+struct Plate : test::PlateState {
   int xi = -1;
-  Plate() {
+  Plate() : PlateState(kScene, "cracks.toml", box_front(2 * kH, 2 * kH, 18 * kH, 18 * kH, "plate", false)) {
     Material& m = mats[0];
     for (std::size_t c = 0; c < m.primitive_names.size(); ++c)
       if (m.primitive_names[c] == "xi") xi = int(c);
