@@ -22,19 +22,6 @@ constexpr double kKeepInternal = 0.5;
 // 1e-2 it never exceeds 3e-12 % (crater 5.43 mm deep against 5.54).
 constexpr double kMaxVelocityStep = 1e-2;
 
-}  // namespace
-
-void ConservationCorrection::start(const std::vector<Material>& mats) {
-  const double eps = kHeavisideWidthCells * grid_.hmin();
-  start_.resize(mats.size());
-  held_mass_.resize(mats.size(), 0.0);
-  held_energy_.resize(mats.size(), 0.0);
-  held_momentum_y_.resize(mats.size(), 0.0);
-  for (std::size_t q = 0; q < mats.size(); ++q) start_[q] = budget_of(grid_, mats[q], mats[q].phi, eps);
-}
-
-namespace {
-
 // The band of a material: the vertices the correction may change, their budget weights and
 // the band's mass, energy and axial momentum.
 struct Band {
@@ -93,6 +80,15 @@ std::vector<double> band_signal_speeds(const Physics& ph, const cese::Level& V, 
 }
 
 }  // namespace
+
+void ConservationCorrection::start(const std::vector<Material>& mats) {
+  const double eps = kHeavisideWidthCells * grid_.hmin();
+  start_.resize(mats.size());
+  held_mass_.resize(mats.size(), 0.0);
+  held_energy_.resize(mats.size(), 0.0);
+  held_momentum_y_.resize(mats.size(), 0.0);
+  for (std::size_t q = 0; q < mats.size(); ++q) start_[q] = budget_of(grid_, mats[q], mats[q].phi, eps);
+}
 
 void ConservationCorrection::apply(std::vector<Material>& mats, const StepFlows& fl, double dt) {
   const Grid& g = grid_;
