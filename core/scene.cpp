@@ -112,6 +112,7 @@ BodySpec parse_body(SceneTable t, const Scene& s, std::size_t index) {
   b.material = t.string("material");
   b.velocity = t.pair_or("velocity", dim::velocity, {0.0, 0.0});
   b.temperature = t.positive_or("temperature", dim::temperature, 293.0);
+  if (s.solver.mode == "multimaterial") b.cracks = t.boolean_or("cracks", true);
   if (mode_schema(s.solver.mode).body_state) {
     b.density = t.positive_or("density", dim::density, -1.0);
     b.pressure = t.quantity_or("pressure", dim::pressure, -1.0);

@@ -27,6 +27,9 @@ struct BodySpec {
   double scale = 1.0;                    // gmsh import: coordinates times scale = metres
   std::array<double, 2> velocity{0, 0};
   double temperature = 293.0;
+  // Multimaterial scenes with [cracks] enabled: whether the body's failed material grows
+  // cracks (a projectile whose broken material should stay a body, for one).
+  bool cracks = true;
   // Hydro scenes: the body's initial density and pressure (< 0: not given; the density
   // then defaults to the material's reference density).
   double density = -1;

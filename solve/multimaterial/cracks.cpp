@@ -37,14 +37,14 @@ Cracks::Cracks(const Scene& scene, const Grid& grid, const SideRules& sides)
       merge_distance_(scene.cracks.merge_distance_cells * grid.hmin()),
       spacing_(scene.fronts.spacing * grid.hmin()), shield_(scene.cracks.shield_cells * grid.hmin()),
       hand_over_(scene.cracks.hand_over) {
-  for (const auto& b : scene.bodies) body_names_.push_back(b.name);
+  for (const auto& b : scene.bodies) body_names_.push_back(b.name), body_cracks_.push_back(b.cracks);
 }
 
 long Cracks::cracks(const std::vector<Front>& fronts) const {
   return long(std::count_if(fronts.begin(), fronts.end(), [](const Front& f) { return f.crack; }));
 }
 
-// Vertices of the grid (not the ghost layer) inside a body whose material has failed
+// Vertices of the grid (not the ghost layer) inside a body that grows cracks whose material has failed
 // there, the middle of a cluster of failed vertices first (the most failed neighbours),
 // then in row order: the first loop of a band that fails at once lies in its middle, and
 // the rest of the band is shielded by it.
@@ -72,7 +72,7 @@ std::vector<Cracks::Candidate> Cracks::failed_vertices(const std::vector<Materia
         int best = -1;
         for (int b : m.bodies)
           if (ls.body(b)[p] < 0.0 && (best < 0 || ls.body(b)[p] < ls.body(best)[p])) best = b;
-        if (best >= 0) mine.push_back({best, i, j, 0});
+        if (best >= 0 && body_cracks_[std::size_t(best)]) mine.push_back({best, i, j, 0});
       }
     for (auto& c : mine)
       for (int jj = std::max(c.j - 1, 0); jj <= std::min(c.j + 1, n1); ++jj)

@@ -66,6 +66,7 @@ class Cracks {
   Grid grid_;
   SideRules sides_;
   std::vector<std::string> body_names_;
+  std::vector<char> body_cracks_;  // per body: [[body]] cracks (its failed material grows cracks)
   double radius_, merge_distance_, spacing_, shield_;
   bool hand_over_;
   CrackTotals totals_;

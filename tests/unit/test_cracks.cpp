@@ -123,6 +123,19 @@ TEST(Cracks, ABandOfFailedVerticesGrowsOneCrackAlongItsMiddle) {
   EXPECT_EQ(cracks.totals().nucleated, 13.0);
 }
 
+TEST(Cracks, ABodyWithoutCracksKeepsItsFailedMaterial) {
+  Plate s;
+  for (int j = 9; j <= 11; ++j)
+    for (int i = 4; i <= 16; ++i) s.set(i, j, true);
+  Scene scene = s.scene;
+  scene.bodies[0].cracks = false;  // [[body]] cracks = false
+  Cracks cracks(scene, s.grid, s.sides);
+  cracks.grow(s.fronts, s.mats, s.ls, 1e-7);
+  EXPECT_TRUE(s.cracks().empty());
+  EXPECT_EQ(cracks.totals().nucleated, 0.0);
+  EXPECT_LT(s.ls.body(0)[s.grid.node(10, 10)], 0.0) << "the failed vertex is still inside the body";
+}
+
 TEST(Cracks, ACrackGrowsAheadOfItsEndNotBesideItsFaces) {
   Plate s;
   for (int i = 4; i <= 10; ++i) s.set(i, 10, true);

@@ -86,3 +86,19 @@ TEST(Scene, AxisymmetricGridNeedsTheAxisAtRZero) {
   EXPECT_EQ(s.boundary[0], "axis");
   EXPECT_NE(error_of(rz + "[boundary]\nx_low = \"wall\"\n").find("x_low"), std::string::npos);
 }
+
+// [[body]] cracks: a multimaterial body's choice whether its failed material grows cracks
+// (default true); other modes do not know the key.
+TEST(Scene, BodyCracksIsAMultimaterialKey) {
+  const std::string mm = replace(replace(replace(kScene, "[kinematics]\nfield = \"translation\"\nvelocity = [0.0, 1.0]\n",
+                                                 "[solver]\nmode = \"multimaterial\"\n"),
+                                         "material = \"tr\"", "material = \"steel\""),
+                                 "velocity = [\"0 m/s\", \"1 km/s\"]", "velocity = [\"0 m/s\", \"1 km/s\"]\ncracks = false");
+  Scene s = parse_scene_text(mm, "scene.toml");
+  ASSERT_EQ(s.bodies.size(), 1u);
+  EXPECT_FALSE(s.bodies[0].cracks);
+  EXPECT_TRUE(parse_scene_text(replace(mm, "cracks = false\n", ""), "scene.toml").bodies[0].cracks);
+  EXPECT_NE(error_of(replace(kScene, "velocity = [\"0 m/s\", \"1 km/s\"]", "velocity = [\"0 m/s\", \"1 km/s\"]\ncracks = false"))
+                .find("cracks"),
+            std::string::npos);
+}
