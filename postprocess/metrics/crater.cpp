@@ -90,6 +90,12 @@ double axis_height(const Front& f, const std::vector<std::size_t>& idx, double t
   return f.y[idx.front()];
 }
 
+// How far a face's axis end may lie off the axis for its height to stand for the axis's:
+// the face is flat at the axis (dz/dr = 0 by symmetry), so the height at r differs by about
+// r^2 / (2 R) for a floor of curvature radius R (the spall scene's ends lie 3-6 cells off,
+// 0.18-0.56 mm, on a floor of R ~ 5 mm: under 0.03 mm).
+constexpr double kAxisEndCells = 10.0;
+
 // The failed vertices of the target's material inside the body (r, z), from its porosity
 // and damage fields and the critical values of its models.
 std::vector<std::array<double, 2>> failed_vertices(const RunState& s, const Target& t) {
@@ -174,12 +180,15 @@ MetricList crater_metrics(const RunState& s, const std::string& geometry_csv) {
     const std::size_t k = struck[q];
     if (!(f.y[k] <= lip)) lip = f.y[k], lip_r = f.x[k];
   }
-  // (the axis ends of a cratered outline may lie a cell off the axis after reseeding)
-  const double floor_axis = axis_height(f, struck, 1.5 * h);
+  // (the axis end of a cratered outline lies a few cells off the axis: the glass lens on the
+  // axis above the floor; its height stands for the axis's, and how far off it lies is
+  // reported)
+  const double floor_axis = axis_height(f, struck, kAxisEndCells * h);
   m.add("struck_face_z_mm", 1e3 * z_top);
   m.add("rear_face_z_mm", 1e3 * z_rear);
   m.add("crater_depth_mm", 1e3 * (z_top - lowest));
   m.add("crater_floor_axis_mm", 1e3 * (z_top - floor_axis));
+  m.add("crater_floor_axis_end_r_mm", struck.empty() ? kNaN : 1e3 * f.x[struck.front()]);
   m.add("crater_radius_mm", 1e3 * radius);
   m.add("crater_diameter_mm", 2e3 * radius);
   m.add("lip_height_mm", 1e3 * (lip - z_top));

@@ -4,7 +4,8 @@
 // original top face z_top (struck side) and rear face z_rear the scene gives.
 //   struck_face_z_mm, rear_face_z_mm   z_top and z_rear as built
 //   crater_depth_mm          z_top - the lowest point of the struck face's outline
-//   crater_floor_axis_mm     z_top - the struck face on the axis
+//   crater_floor_axis_mm     z_top - the struck face on the axis (its axis end, when within
+//                            10 cells of the axis: crater_floor_axis_end_r_mm says how far)
 //   crater_radius_mm         where the struck face, walked out from the axis, first
 //                            climbs back to z_top (interpolated); crater_diameter_mm twice it
 //   lip_height_mm, lip_radius_mm   the struck face's highest point beyond the crater
