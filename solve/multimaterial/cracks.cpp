@@ -44,10 +44,10 @@ long Cracks::cracks(const std::vector<Front>& fronts) const {
   return long(std::count_if(fronts.begin(), fronts.end(), [](const Front& f) { return f.crack; }));
 }
 
-// Vertices of the grid (not the ghost layer) inside a body that grows cracks whose material has failed
-// there, the middle of a cluster of failed vertices first (the most failed neighbours),
-// then in row order: the first loop of a band that fails at once lies in its middle, and
-// the rest of the band is shielded by it.
+// Vertices of the grid (not the ghost layer) inside a body that grows cracks (its [[body]]
+// cracks) whose material has failed there, the middle of a cluster of failed vertices first
+// (the most failed neighbours), then in row order: the first loop of a band that fails at
+// once lies in its middle, and the rest of the band is shielded by it.
 std::vector<Cracks::Candidate> Cracks::failed_vertices(const std::vector<Material>& mats,
                                                        const LevelSets& ls) const {
   const Grid& g = grid_;
