@@ -102,11 +102,14 @@ void GhostFluidCoupling::fill_material(std::vector<Material>& mats, std::size_t 
   m.physics->to_conserved(m.dormant.data(), Ud);
   long contacts = 0, frees = 0, repaired = 0, acoustic = 0;
   // The interface power on m as a level-set surface integral, sum of t.u* delta(phi) dV over
-  // the contact ghosts within the budgets' Heaviside width (one side of the smoothed delta,
-  // hence the factor 2): the same smoothing as the budgets' content. Each pair of materials
-  // is integrated once, on the side of the lower index, and the other side gets the
-  // opposite, so that what one gives the other receives exactly (integrated on both sides
-  // the two sums missed each other by 11 % of the energy of a sliding contact in 10 us).
+  // the contact ghosts within the budgets' Heaviside width: the same smoothing as the
+  // budgets' content. Each side's ghosts add their sum to their own material and take it
+  // from the one across, so that what one gives the other receives exactly, and the two
+  // sides together sample the whole smoothed delta, whose discrete sum is one wherever the
+  // interface lies between two vertices. (One side at twice the weight ranged from 0.33 to
+  // 1.65 of the power as a planar contact crossed a cell, unit test InterfacePower; each
+  // side's sum kept to itself missed the other's by 11 % of the energy of a sliding contact
+  // in 10 us.)
   const int nm = int(mats.size());
   const double eps = kHeavisideWidthCells * h;
   std::vector<double> mx(std::size_t(g.cells[0] + 1));
@@ -190,9 +193,9 @@ void GhostFluidCoupling::fill_material(std::vector<Material>& mats, std::size_t 
         }
       }
       if (in_contact) ++contacts; else ++frees;
-      if (in_contact && ph < eps && other > int(k)) {
+      if (in_contact && ph < eps) {
         const double delta = (1.0 + std::cos(M_PI * ph / eps)) / (2.0 * eps);
-        const double dA = 2.0 * delta * mx[std::size_t(i)] * se_moment(g, 1, j);
+        const double dA = delta * mx[std::size_t(i)] * se_moment(g, 1, j);
         const double P = dA * (st.sigma * st.u + st.tau * st.ut);
         power[k] += P;
         power[other] -= P;
