@@ -21,12 +21,17 @@ MultiModel::MultiModel(const Scene& scene)
                                                            scene.interfaces.correction_band == "inside",
                                                            outflow_.open_sides());
   if (scene.cracks.enabled) {
-    // Model only what the scene requires: cracks need a material that can fail.
+    // Model only what the scene requires: cracks need a body that may crack ([[body]]
+    // cracks, default true) made of a material that can fail.
     bool any = false;
-    for (const auto& m : mats_) any = any || m.models.damage_model || m.models.void_model;
+    for (const auto& b : scene.bodies) {
+      if (!b.cracks) continue;
+      for (const auto& m : mats_)
+        if (m.name == b.material) any = any || m.models.damage_model || m.models.void_model;
+    }
     if (!any)
-      throw InputError(scene.path + ": [cracks] enabled = true, but no material of the bodies has a damage model "
-                       "(enable [materials.NAME.damage]) that could fail");
+      throw InputError(scene.path + ": [cracks] enabled = true, but no material of the bodies that may crack (cracks "
+                       "= true) has a damage model (enable [materials.NAME.damage]) that could fail");
     cracks_ = std::make_unique<Cracks>(scene, grid_, sides_);
   }
   build_stages();
