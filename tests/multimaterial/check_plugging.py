@@ -3,18 +3,18 @@
 plugging_coarse.sh).
 
 usage: check_plugging.py OUT
-Bounds from the levels measured with correction = "budget_momentum" and its default band
-(correction_band = "inside"; pipelines/plugging/README.md): residual velocity 147.1 / 180.6 m/s
-at h = 0.5 / 0.25 mm, plug 14.88 / 17.72 g at 154.4 / 183.8 m/s, separated by 100 us at both
-(checkpoints every 10 us). The test writes checkpoints every 20 us (output times clip steps):
-151.1 m/s, 15.49 g, separated by 120 us. Both grow with resolution, the residual velocity by
-33.5 m/s and the plug by 2.84 g from 0.5 to 0.25 mm, so the coarse value must lie between its
-measured value less one such step and the finer level's; the plug must have separated within
-one output interval of the measured 120 us; the projectile's velocity has settled
-(crater-post's residual_settled; its range over the quietest window after the separation is
-0.14 m/s with checkpoints every 10 us, 0.11 m/s with the test's). Conservation at this level:
-mass +0.013 % at the end (largest 0.018 %), energy +0.050 % (largest 0.18 %), axial momentum 0;
-the issue's criterion is 0.1 % of mass.
+Bounds from the levels measured with correction = "budget_momentum", its default band
+(correction_band = "inside") and the interface power from both sides (pipelines/plugging/
+README.md): residual velocity 134.9 / 174.0 m/s at h = 0.5 / 0.25 mm, plug 15.33 / 18.68 g at
+146.1 / 164.1 m/s, separated by 130 / 110 us (checkpoints every 10 us). The test writes
+checkpoints every 20 us (output times clip steps): 134.7 m/s, 15.50 g, separated by 140 us.
+Both grow with resolution, the residual velocity by 39.0 m/s and the plug by 3.35 g from 0.5 to
+0.25 mm, so the coarse value must lie between its measured value less one such step and the
+finer level's; the plug must have separated within one output interval of the measured 140 us;
+the projectile's velocity has settled (crater-post's residual_settled; its range over the
+quietest window after the separation is 0.068 m/s with checkpoints every 10 us, 0.094 m/s with
+the test's). Conservation at this level: mass +0.016 % at the end (largest 0.021 %), energy
++0.067 % (largest 0.090 %), axial momentum 0; the issue's criterion is 0.1 % of mass.
 """
 import csv
 import json
@@ -25,8 +25,8 @@ import sys
 from bounds import check_bounds, check_conservation
 
 BOUNDS = {
-    "residual_velocity_m_s": (151.1 - 33.5, 180.6),
-    "plug_mass_g": (15.49 - 2.84, 17.72),
+    "residual_velocity_m_s": (134.7 - 39.0, 174.0),
+    "plug_mass_g": (15.50 - 3.35, 18.68),
 }
 
 
@@ -42,8 +42,8 @@ def main():
         fails.append("the residual velocity has not settled (range %s m/s)" % m.get("residual_range_m_s"))
     if m.get("projectile_left_grid"):
         fails.append("the projectile left the grid before the end")
-    if not (isinstance(m.get("plug_separation_time_us"), (int, float)) and m["plug_separation_time_us"] <= 140):
-        fails.append("plug separated at %s us, not by 140 us" % m.get("plug_separation_time_us"))
+    if not (isinstance(m.get("plug_separation_time_us"), (int, float)) and m["plug_separation_time_us"] <= 160):
+        fails.append("plug separated at %s us, not by 160 us" % m.get("plug_separation_time_us"))
     check_bounds(m, BOUNDS, fails)
     c = m["conservation"]
     check_conservation(c, {"mass_pct": 0.1, "mass_pct_max_abs": 0.1, "energy_pct": 0.5, "momentum_z_pct": 1e-6}, fails)

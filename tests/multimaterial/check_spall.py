@@ -2,15 +2,15 @@
 """Checks make spall's coarse level (h = 0.5 mm, 15 us; tests/multimaterial/spall_coarse.sh).
 
 usage: check_spall.py POST_DIR
-Bounds from the levels measured with correction = "budget_momentum" and its default band
-(correction_band = "inside"; pipelines/spall/README.md): crater depth 5.011 / 5.253 / 5.904 mm
-at h = 0.5 / 0.333 / 0.2 mm (5.015 at 0.5 mm with the test's checkpoints every 5 us instead of
-1 us: output times clip steps), radius 3.576 / 4.258 / 4.672 mm, rear bulge 0.424 / 0.480 /
-0.575 mm; each grows with resolution, by up to 0.65 mm (depth), 0.68 mm (radius) and 0.095 mm
+Bounds from the levels measured with correction = "budget_momentum", its default band
+(correction_band = "inside") and the interface power from both sides (pipelines/spall/README.md):
+crater depth 4.901 / 5.159 / 5.828 mm at h = 0.5 / 0.333 / 0.2 mm (4.901 at 0.5 mm with the
+test's checkpoints every 5 us too), radius 3.525 / 4.213 / 4.645 mm, rear bulge 0.461 / 0.484 /
+0.546 mm; each grows with resolution, by up to 0.67 mm (depth), 0.69 mm (radius) and 0.062 mm
 (bulge) per level, so the coarse value must lie between its measured value less one such step
-and the value at 0.2 mm. Conservation at this level: mass -3e-13 % at the end (largest 9e-13 %;
-0.008 % with the test's checkpoints), energy 0.002 % (largest 2.3 %; 3.8 %), axial momentum
-2e-13 % (largest 0.47 %); the issue's criterion is 0.1 % of mass.
+and the value at 0.2 mm. Conservation at this level: mass -1e-12 % at the end (largest 1e-12 %),
+energy 4e-13 % (largest 2.8 %), axial momentum 6e-13 % (largest 0.40 %); the issue's criterion
+is 0.1 % of mass.
 """
 import csv
 import json
@@ -21,9 +21,9 @@ import sys
 from bounds import check_bounds, check_conservation
 
 BOUNDS = {
-    "crater_depth_mm": (5.015 - 0.65, 5.904),
-    "crater_radius_mm": (3.569 - 0.68, 4.672),
-    "rear_bulge_mm": (0.424 - 0.095, 0.575),
+    "crater_depth_mm": (4.901 - 0.67, 5.828),
+    "crater_radius_mm": (3.525 - 0.69, 4.645),
+    "rear_bulge_mm": (0.461 - 0.062, 0.546),
 }
 
 
