@@ -38,7 +38,7 @@ MAPPING = {
     "e": ("lip_height_mm", "height of the crater lip above the struck face"),
     "f": ("spall_radius_mm", "radius of the spall crack"),
 }
-DIMENSIONS = ["crater_depth_mm", "crater_radius_mm", "lip_height_mm", "rear_bulge_mm", "spall_radius_mm",
+DIMENSIONS = ["crater_depth_mm", "crater_radius_mm", "hole_radius_mm", "lip_height_mm", "rear_bulge_mm", "spall_radius_mm",
               "spall_layer_mm", "ligament_mm", "spall_opening_mm"]
 
 
@@ -94,6 +94,12 @@ def draw_plate(path, parts, m, title):
     dim(1.6, floor, 1.6, floor - lig, "d: ligament %.2f" % lig)
     sr = num(m.get("spall_radius_mm"))
     dim(0.0, rear + layer - 0.4, sr, rear + layer - 0.4, "f: spall radius %.2f" % sr)
+    if m.get("perforated"):
+        # A perforated plate: its hole's narrowest radius at mid-thickness, and the word.
+        hole = num(m.get("hole_radius_mm"))
+        mid = 0.5 * (z_top + num(m.get("rear_face_z_mm")))
+        dim(0.0, mid, hole, mid, "hole radius %.2f" % hole)
+        title += ", perforated"
     ax.set_xlim(0, 14)
     ax.set_aspect("equal")
     ax.set_xlabel("r (mm)")

@@ -146,6 +146,33 @@ void write_geometry_csv(const std::string& path, const RunState& s, const Target
 }
 
 
+// Perforation: a target with no material anywhere on the axis (the level set's axis column
+// of cells, inside where negative): a plate dished far below its rear face but still closed
+// on the axis is not perforated.
+bool perforated_on_axis(const RunState& s, const Target& t) {
+  if (t.index < 0 || std::size_t(t.index) >= s.levelsets.size()) return false;
+  const std::vector<double>& phi = s.levelsets[std::size_t(t.index)];
+  const Grid& g = s.grid();
+  for (int j = 0; j < g.cells[1]; ++j)
+    if (phi[g.cell(0, j)] < 0.0) return false;
+  return true;
+}
+
+// The hole's radius at height z: the smallest radius where the outline crosses z (nan where
+// it does not).
+double hole_radius_at(const Front& f, double z) {
+  double r = kNaN;
+  const std::size_t n = f.size();
+  for (std::size_t k = 0; k < f.link_count(); ++k) {
+    const std::size_t l = (k + 1) % n;
+    const double y0 = f.y[k], y1 = f.y[l];
+    if ((y0 - z) * (y1 - z) > 0.0 || y0 == y1) continue;
+    const double x = f.x[k] + (z - y0) / (y1 - y0) * (f.x[l] - f.x[k]);
+    if (!(x >= r)) r = x;
+  }
+  return r;
+}
+
 }  // namespace
 
 MetricList crater_metrics(const RunState& s, const std::string& geometry_csv) {
@@ -183,12 +210,30 @@ MetricList crater_metrics(const RunState& s, const std::string& geometry_csv) {
   // (the axis end of a cratered outline lies a few cells off the axis: the glass lens on the
   // axis above the floor; its height stands for the axis's, and how far off it lies is
   // reported)
-  const double floor_axis = axis_height(f, struck, kAxisEndCells * h);
+  // A perforated plate has no crater floor: the struck face runs down the hole's wall and
+  // over whatever the plate extrudes beyond its rear face, so the depth, the floor and the
+  // rear bulge are not defined; the hole's radius is (narrowest across the plate's original
+  // thickness, and at its two faces).
+  const bool perforated = perforated_on_axis(s, t);
+  double hole = kNaN;
+  if (perforated) {
+    constexpr int kLevels = 64;
+    for (int k = 0; k <= kLevels; ++k) {
+      const double r = hole_radius_at(f, z_rear + (z_top - z_rear) * k / kLevels);
+      if (!(r >= hole)) hole = r;
+    }
+    lowest = kNaN;
+  }
+  const double floor_axis = perforated ? kNaN : axis_height(f, struck, kAxisEndCells * h);
+  m.add_flag("perforated", perforated);
+  m.add("hole_radius_mm", 1e3 * hole);
+  m.add("hole_radius_struck_face_mm", perforated ? 1e3 * hole_radius_at(f, z_top - 0.5 * h) : kNaN);
+  m.add("hole_radius_rear_face_mm", perforated ? 1e3 * hole_radius_at(f, z_rear + 0.5 * h) : kNaN);
   m.add("struck_face_z_mm", 1e3 * z_top);
   m.add("rear_face_z_mm", 1e3 * z_rear);
   m.add("crater_depth_mm", 1e3 * (z_top - lowest));
   m.add("crater_floor_axis_mm", 1e3 * (z_top - floor_axis));
-  m.add("crater_floor_axis_end_r_mm", struck.empty() ? kNaN : 1e3 * f.x[struck.front()]);
+  m.add("crater_floor_axis_end_r_mm", struck.empty() || perforated ? kNaN : 1e3 * f.x[struck.front()]);
   m.add("crater_radius_mm", 1e3 * radius);
   m.add("crater_diameter_mm", 2e3 * radius);
   m.add("lip_height_mm", 1e3 * (lip - z_top));
@@ -196,7 +241,7 @@ MetricList crater_metrics(const RunState& s, const std::string& geometry_csv) {
   double rear_low = std::numeric_limits<double>::infinity();
   for (auto k : rear) rear_low = std::min(rear_low, f.y[k]);
   const double rear_axis = axis_height(f, rear, 1.5 * h);
-  m.add("rear_bulge_mm", 1e3 * (z_rear - rear_low));
+  m.add("rear_bulge_mm", perforated ? kNaN : 1e3 * (z_rear - rear_low));
   m.add("rear_face_axis_mm", 1e3 * rear_axis);
   // Spall: the cracks' markers, else the failed vertices, below the struck face; above it
   // they are the lip's (its sheet fails in tension: the spall scene at 0.2 mm has 41 failed

@@ -20,8 +20,15 @@
 //   spall_opening_mm         on the axis: the crack's height (the failed zone's thickness)
 //   spall_found              1 where there is a crack or failed material, else 0
 // The struck face is the target outline's part from its upper end on the axis to its point
-// of largest radius (the rear face: from the lower end); a plate perforated on the axis
-// has no crater floor there (crater_floor_axis_mm is then nan).
+// of largest radius (the rear face: from the lower end). A perforated plate (no target
+// material anywhere on the axis: a plate dished below its rear face but closed on the axis
+// is not) has no crater floor: crater_depth_mm, crater_floor_axis_mm, rear_bulge_mm, the
+// ligament and the spalled layer are nan, and
+//   perforated               1 for a perforated plate, else 0
+//   hole_radius_mm           the hole's narrowest radius over the plate's original thickness
+//                            (the outline's smallest radius at 65 heights from z_rear to z_top)
+//   hole_radius_struck_face_mm, hole_radius_rear_face_mm   the same half a cell inside each face
+// (a 3 mm plate under the spall scene's sphere: tests/multimaterial/spall_perforated.sh).
 #include <string>
 
 #include "core/run_state.hpp"

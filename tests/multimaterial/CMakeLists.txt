@@ -45,6 +45,8 @@ set_tests_properties(multimaterial.restart_cracks PROPERTIES ENVIRONMENT "OMP_WA
 # make crack-2d's coarse level (a spall crack under a short flyer that must bend, about
 # 30 s on one thread): a crack, its centreline not straight, the mass error bounded.
 mm_test(spall_coarse spall_coarse ${CMAKE_CURRENT_SOURCE_DIR})
+# A 3 mm plate: perforated, the hole measured, no crater floor.
+mm_test(spall_perforated spall_perforated ${CMAKE_CURRENT_SOURCE_DIR})
 mm_test(crack_2d crack_2d ${CMAKE_CURRENT_SOURCE_DIR})
 set_tests_properties(multimaterial.crack_2d PROPERTIES ENVIRONMENT "OMP_WAIT_POLICY=passive;OMP_NUM_THREADS=1" TIMEOUT 120)
 # Its 20 cells per mm level to 2.5 us (about 25 s on one core): past the non-physical state
