@@ -106,22 +106,29 @@ void ConservationCorrection::apply(std::vector<Material>& mats, const StepFlows&
                 held_momentum_y_[q];
     // The band: vertices the budget counts that lie within two cells inside the front. Inside
     // (the default) only the region's own (the next fill overwrites what a ghost were given),
-    // none within two cells of an open side (what crosses it is the outflow's).
+    // none within two cells of an open side (what crosses it is the outflow's) unless the
+    // region has no other: a body on its way out through an open side (the 3 mm plate's
+    // glass: 3.2 % of its mass and 60 J of its energy held back for good at 0.333 mm as it
+    // left through the grid's bottom).
     Band b;
-    for (int j = 0; j <= g.cells[1]; ++j) {
-      const double my = se_moment(g, 1, j);
-      if (inside_ && ((open_[2] && j < 3) || (open_[3] && j > g.cells[1] - 3))) continue;
-      for (int i = 0; i <= g.cells[0]; ++i) {
-        if (inside_ && ((open_[0] && i < 3) || (open_[1] && i > g.cells[0] - 3))) continue;
-        const std::size_t p = g.node(i, j);
-        const double ph = m.phi[p];
-        if (!(ph > -inner && ph < (inside_ ? 0.0 : eps))) continue;
-        const double w = mx[std::size_t(i)] * my * heaviside(-ph, eps);
-        if (w <= 0.0) continue;
-        b.p.push_back(p), b.w.push_back(w);
-        b.M += w * V.U[0][p], b.E += w * V.U[3][p], b.P += w * V.U[2][p];
+    auto gather = [&](bool spare_open_sides) {
+      for (int j = 0; j <= g.cells[1]; ++j) {
+        const double my = se_moment(g, 1, j);
+        if (spare_open_sides && ((open_[2] && j < 3) || (open_[3] && j > g.cells[1] - 3))) continue;
+        for (int i = 0; i <= g.cells[0]; ++i) {
+          if (spare_open_sides && ((open_[0] && i < 3) || (open_[1] && i > g.cells[0] - 3))) continue;
+          const std::size_t p = g.node(i, j);
+          const double ph = m.phi[p];
+          if (!(ph > -inner && ph < (inside_ ? 0.0 : eps))) continue;
+          const double w = mx[std::size_t(i)] * my * heaviside(-ph, eps);
+          if (w <= 0.0) continue;
+          b.p.push_back(p), b.w.push_back(w);
+          b.M += w * V.U[0][p], b.E += w * V.U[3][p], b.P += w * V.U[2][p];
+        }
       }
-    }
+    };
+    gather(inside_);
+    if (inside_ && b.p.empty()) gather(false);
     if (b.p.empty() || !(b.M > 0.0)) {
       held_mass_[q] = dM, held_energy_[q] = dE, held_momentum_y_[q] = dP;
       continue;

@@ -34,7 +34,8 @@
 // drew 169 J (21 % of the impact's 793 J) in through the open sides and let 1.97 g of plate
 // out at 0.2 mm, 380 J and 4.5 g at 0.05 mm, the budget closing only because it counted both.
 // "inside" (default) takes only the region's own vertices (the next fill overwrites what a
-// ghost were given) and none within two cells of an open side: 4-6 J and 0.37-0.87 g through
+// ghost were given) and none within two cells of an open side unless it has no others (a
+// body leaving through one): 4-6 J and 0.37-0.87 g through
 // the sides at 0.5-0.1 mm, the energy within 0.07 % along the way at 0.05 mm. Putting the
 // defect first where the step changed the material (each vertex's share by its change, at
 // most 0.5 % of its state a step) closed the energy along the way ten times better at 0.333-

@@ -95,6 +95,36 @@ void expect_placement(bool inside) {
 
 TEST(ConservationCorrection, InsideLeavesGhostsAndTheOpenSideAlone) { expect_placement(true); }
 
+// A strip of plate whose every vertex lies within two cells of the open side (a body on its
+// way out through it): "inside" has no other vertex to take the defect, so it takes it there
+// rather than hold it back for good.
+TEST(ConservationCorrection, InsideUsesTheOpenSideWhenTheBodyHasNoOtherVertex) {
+  const std::string scene = test::plate_scene("correction", "[\"1.85 mm\", \"0.5 mm\"]", "[\"2 mm\", \"1.5 mm\"]");
+  test::PlateState w(scene, "correction.toml", test::box_front(18.5 * kH, 5 * kH, 21 * kH, 15 * kH, "plate", false));
+  w.ls.project(w.fronts, w.mats);
+  Material& m = w.mats[0];
+  std::vector<double> U(m.dormant.size());
+  m.physics->to_conserved(m.dormant.data(), U.data());
+  U[3] += 1e5;
+  auto& V = m.solver->vertices();
+  for (std::size_t p = 0; p < w.grid.node_count(); ++p)
+    for (int c = 0; c < m.physics->components(); ++c) V.U[c][p] = U[std::size_t(c)];
+  const Grid& g = w.grid;
+  const double eps = kHeavisideWidthCells * g.hmin();
+  ConservationCorrection corr(g, true, true, {false, true, false, false});
+  corr.start(w.mats);
+  const MaterialBudget before = budget_of(g, m, m.phi, eps);
+  const std::size_t spot = g.node(19, 10);
+  ASSERT_LT(m.phi[spot], 0.0);
+  V.U[3][spot] *= 1.002;
+  ConservationCorrection::StepFlows f;
+  f.power = f.force_y = f.mass_out = f.energy_out = f.momentum_y_out = {0.0};
+  corr.apply(w.mats, f, 1e-9);
+  const MaterialBudget after = budget_of(g, m, m.phi, eps);
+  EXPECT_LT(std::fabs((after.energy - before.energy) / before.energy), 1e-13);
+  EXPECT_EQ(corr.held_energy(), 0.0);
+}
+
 TEST(ConservationCorrection, AllChangesGhostsAndTheOpenSideToo) { expect_placement(false); }
 
 }  // namespace
