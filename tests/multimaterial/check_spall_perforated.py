@@ -8,8 +8,8 @@ hole's narrowest radius 3.364 / 3.754 / 4.284 mm, growing with resolution by up 
 level, so the coarse value must lie between its measured value less one such step and the value
 at 0.2 mm. A perforated plate has no crater floor: the depth, the floor on the axis and the rear
 bulge are not defined (null in summary.json); the plate's mass is kept to 1e-12 % (the glass,
-flattened to a sheet that leaves by the grid's bottom, loses 3-4.5 % of its mass as its front
-collapses onto the open side: the total's -0.013 % is reported, not a bound here). The energy
+flattened to a sheet that leaves by the grid's bottom, loses 3-4.5 % of its mass in the last
+steps of its exit: the total's -0.013 % is reported, not a bound here). The energy
 error at this level is -0.84 % at the end (5.6 % along the way; -11 % before the correction
 could act on a body that has only vertices near an open side): bounded at 2 % at the end.
 """
