@@ -109,7 +109,11 @@ void GhostFluidCoupling::fill_material(std::vector<Material>& mats, std::size_t 
   // interface lies between two vertices. (One side at twice the weight ranged from 0.33 to
   // 1.65 of the power as a planar contact crossed a cell, unit test InterfacePower; each
   // side's sum kept to itself missed the other's by 11 % of the energy of a sliding contact
-  // in 10 us.)
+  // in 10 us.) Exact where the two fronts coincide; where they drift apart by a little the
+  // sums no longer add to one: impact-1d's fronts overlap by 0.02 h and its power runs 1.1 %
+  // high, dipping to 0.34 in a step where a vertex lies between them (a sum over the pair's
+  // mid-surface fixed both but held back more of the spall scene's energy: multimaterial
+  // README).
   const int nm = int(mats.size());
   const double eps = kHeavisideWidthCells * h;
   std::vector<double> mx(std::size_t(g.cells[0] + 1));
