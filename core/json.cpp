@@ -17,6 +17,12 @@ Json& Json::operator[](const std::string& key) {
   return o_.back().second;
 }
 
+const Json* Json::find(const std::string& key) const {
+  for (const auto& kv : o_)
+    if (kv.first == key) return &kv.second;
+  return nullptr;
+}
+
 Json& Json::push(Json v) {
   if (kind_ == Kind::null) kind_ = Kind::array;
   a_.push_back(std::move(v));

@@ -35,6 +35,8 @@ class Json {
 
   // Object access: inserts the key (in order) if it is new.
   Json& operator[](const std::string& key);
+  // Object lookup without inserting: the value, or nullptr where the key is absent.
+  const Json* find(const std::string& key) const;
   // Array append.
   Json& push(Json v);
 

@@ -174,6 +174,7 @@ int post(const Options& o0) {
       f->level(metrics, runs[k], s, first);
       line += f->level_line(s, first);
     }
+    for (auto& f : families) line += f->level_metrics_line(metrics);
     lv["metrics"] = metrics;
     levels.push(lv);
     if (!o.quiet)

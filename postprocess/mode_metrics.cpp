@@ -1,6 +1,7 @@
 #include "postprocess/mode_metrics.hpp"
 
 #include <cstdio>
+#include <limits>
 
 #include "core/errors.hpp"
 #include "postprocess/hydro_metrics.hpp"
@@ -51,6 +52,10 @@ class FrontsMetrics final : public ModeMetrics {
     }
   }
   std::string level_line(const RunState& last, const RunState&) const override {
+    // A multimaterial body's area changes with the flow (compression, what leaves the grid):
+    // its figures stay in summary.json, and the line gives the budgets' residuals instead
+    // (MaterialsMetrics).
+    if (last.scene.solver.mode == "multimaterial") return "";
     std::string out = ":";
     char buf[256];
     for (const auto& m : kinematic_metrics(last)) {
@@ -106,6 +111,28 @@ class MaterialsMetrics final : public ModeMetrics {
     metrics_.add_level(metrics, run, last);
   }
   void finish(Json& summary, const RunState&) const override { metrics_.finish(summary); }
+  // The budgets' residuals (start = now + outflow + walls + error) and what left the grid.
+  std::string level_metrics_line(const Json& metrics) const override {
+    const Json* c = metrics.find("conservation");
+    if (!c) return "";
+    auto num = [](const Json* j, const char* k) {
+      const Json* v = j ? j->find(k) : nullptr;
+      return v ? v->number() : std::numeric_limits<double>::quiet_NaN();
+    };
+    char buf[256];
+    std::snprintf(buf, sizeof buf,
+                  "; budget error (what left counted): mass %.2g %%, energy %.2g %% (largest %.2g %%), axial momentum %.2g %%",
+                  num(c, "mass_pct"), num(c, "energy_pct"), num(c, "energy_pct_max_abs"), num(c, "momentum_z_pct"));
+    std::string out = buf;
+    const Json* bo = metrics.find("boundary_outflow");
+    const Json* total = bo ? bo->find("total") : nullptr;
+    const double m_out = num(total, "mass_kg");
+    if (m_out > 0.0) {
+      std::snprintf(buf, sizeof buf, "; out of the grid %.4g g, %.4g J", 1e3 * m_out, num(total, "energy_j"));
+      out += buf;
+    }
+    return out;
+  }
 
  private:
   CaseMetrics metrics_;

@@ -33,6 +33,8 @@ class ModeMetrics {
   virtual void level(Json& metrics, const RunFolder& run, const RunState& last, const RunState& first) = 0;
   // The tail of the level's progress line ("" for none).
   virtual std::string level_line(const RunState& /*last*/, const RunState& /*first*/) const { return ""; }
+  // The same from the level's metrics once every family has added its own.
+  virtual std::string level_metrics_line(const Json& /*metrics*/) const { return ""; }
   // After the last level: what spans the levels into the summary, the finest level's files.
   virtual void finish(Json& /*summary*/, const RunState& /*finest*/) const {}
 };
