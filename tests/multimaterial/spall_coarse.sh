@@ -9,6 +9,9 @@ pipe="$scenes/../spall"
 rm -rf "$out" && mkdir -p "$out"
 bash "$pipe/pre.sh" "$bin" "$out/h0.5" 0.5 6.0 "$plate" --set 'output.every="5 us"' 2> /dev/null
 "$bin/crater-solve" "$out/h0.5/0000.h5" -q
-"$bin/crater-post" "$out/h0.5" -o "$out/post" --case spall --metrics spall -q --no-vtk --no-plot
+"$bin/crater-post" "$out/h0.5" -o "$out/post" --case spall --metrics spall --no-vtk --no-plot > "$out/post.txt"
+# The level's progress line gives the budgets' residuals, not the bodies' area loss.
+grep -q "budget error (what left counted): mass .* %, energy" "$out/post.txt" ||
+  { echo "FAIL: crater-post's level line has no budget error: $(cat "$out/post.txt")"; exit 1; }
 "$py" "$pipe/spall.py" "$out/post" "$pipe/table4_paper.csv" > /dev/null
 "$py" "$here/$check" "$out/post"
