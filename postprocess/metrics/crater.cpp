@@ -207,9 +207,6 @@ MetricList crater_metrics(const RunState& s, const std::string& geometry_csv) {
     const std::size_t k = struck[q];
     if (!(f.y[k] <= lip)) lip = f.y[k], lip_r = f.x[k];
   }
-  // (the axis end of a cratered outline lies a few cells off the axis: the glass lens on the
-  // axis above the floor; its height stands for the axis's, and how far off it lies is
-  // reported)
   // A perforated plate has no crater floor: the struck face runs down the hole's wall and
   // over whatever the plate extrudes beyond its rear face, so the depth, the floor and the
   // rear bulge are not defined; the hole's radius is (narrowest across the plate's original
@@ -224,6 +221,9 @@ MetricList crater_metrics(const RunState& s, const std::string& geometry_csv) {
     }
     lowest = kNaN;
   }
+  // (the axis end of a cratered outline lies a few cells off the axis: the glass lens on the
+  // axis above the floor; its height stands for the axis's, and how far off it lies is
+  // reported)
   const double floor_axis = perforated ? kNaN : axis_height(f, struck, kAxisEndCells * h);
   m.add_flag("perforated", perforated);
   m.add("hole_radius_mm", 1e3 * hole);
