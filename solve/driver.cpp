@@ -1,4 +1,5 @@
 #include "solve/driver.hpp"
+#include "solve/step_collapse.hpp"
 
 #include <omp.h>
 
@@ -110,6 +111,10 @@ int run_solver(const SolveOptions& o) {
   };
 
   // 3. The time loop.
+  // A stable step far below the largest so far stops the run (step_collapse.hpp): a state
+  // whose signal speed ran away (a trial EOS took the 0.067 mm aluminium sphere's step to
+  // 1e-94 s, a run that would never end).
+  StepCollapse collapse;
   const auto t0 = Clock::now();
   double last_print = 0;
   long long steps_done = 0;
@@ -125,6 +130,12 @@ int run_solver(const SolveOptions& o) {
     // time and any instant the prescribed field switches.
     double t = s.header.time;
     double dt = stepper->stable_dt(t);
+    if (collapse.collapsed(dt)) {
+      char msg[256];
+      std::snprintf(msg, sizeof msg, "cycle %lld, t = %.9g s: the stable time step collapsed to %.3e s, below %g of "
+                    "this run's largest (%.3e s): ", s.header.cycle, t, dt, StepCollapse::kFraction, collapse.largest());
+      throw RunError(msg + stepper->fastest_signal());
+    }
     if (scene.solver.dt_max > 0) dt = std::min(dt, scene.solver.dt_max);
     double land = std::min(t_end, stepper->next_event_after(t + eps_t));
     if (scene.output.every_time > 0) land = std::min(land, s.header.next_output_time);

@@ -22,6 +22,9 @@ class Stepper {
   virtual double next_event_after(double /*t*/) const { return std::numeric_limits<double>::infinity(); }
   // A few numbers that change if anything changes ("mass 1.234e+00 energy ...").
   virtual std::string norm(const RunState& s) const = 0;
+  // Where the fastest signal of the present state is and what it is ("a signal speed of
+  // 1.2e+06 m/s in material 'alu' at vertex ..."), for the message of a collapsed step.
+  virtual std::string fastest_signal() const { return "a signal speed ran away"; }
   // The folder the run's checkpoints go to (for diagnostics files written beside them).
   virtual void set_output_folder(const std::string& /*folder*/) {}
   // The mode's effective options, lines of the run's opening echo ("" where none beyond

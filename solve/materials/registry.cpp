@@ -52,7 +52,7 @@ const std::map<std::string, EosFactory>& eos_registry() {
   static const std::map<std::string, EosFactory> r = {
       {MieGruneisen::kName,
        [](const MaterialModels& m, Params& p) {
-         p.keys({"model", "c0", "s", "gamma0", "tensile_limit"});
+         p.keys({"model", "c0", "s", "gamma0", "tensile_limit", "expansion"});
          MieGruneisen e;
          e.rho0 = m.density;
          e.c0 = p.get("c0", dim::velocity);
@@ -60,6 +60,11 @@ const std::map<std::string, EosFactory>& eos_registry() {
          e.gamma0 = p.get("gamma0", dim::none);
          positive(p, "c0", e.c0);
          positive(p, "gamma0", e.gamma0);
+         const std::string expansion = p.text_or("expansion", "bounded");
+         if (expansion != "bounded" && expansion != "paper")
+           p.fail("expansion", "must be \"bounded\" (Gamma rho -> 0 as rho -> 0, the default) or \"paper\" "
+                               "(Gamma rho = Gamma0 rho0 at any density), got \"" + expansion + "\"");
+         e.bounded_expansion = expansion == "bounded";
          if (p.has("tensile_limit")) {
            e.tensile_limit = p.get("tensile_limit", dim::pressure);
            positive(p, "tensile_limit", e.tensile_limit);

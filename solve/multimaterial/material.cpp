@@ -24,7 +24,11 @@ std::vector<Material> build_materials(const Scene& scene, const Grid& grid) {
       }
       if (!(m.models.density > 0))
         throw InputError(scene.path + ": materials." + name + ": density: a multimaterial scene needs the reference density");
-      m.physics = materials::make_physics(m.models);
+      try {  // the EOS's own keys are checked here (its tensile_limit, expansion)
+        m.physics = materials::make_physics(m.models);
+      } catch (const InputError& e) {
+        throw InputError(scene.path + ": " + e.what());
+      }
       m.iface = materials::make_interface_physics(m.models, m.physics);
       mats.push_back(std::move(m));
       it = mats.end() - 1;

@@ -51,6 +51,9 @@ class MultiModel final : public ModeModel {
   // bodies' cell level sets of the checkpoint as well.
   void project(RunState& s, bool cells);
   double stable_dt(double cfl) const;
+  // The vertex of the fastest signal over every material's region and band: material,
+  // vertex, position, speed, density and velocity (the message of a collapsed step).
+  std::string fastest_signal() const;
   // One step: the stages above, in order.
   void step(RunState& s, double t, double dt);
   // The stages of a step, in order.

@@ -26,6 +26,7 @@ class MultiStepper : public Stepper {
     model_->crack_log().flushed = true;
   }
   double stable_dt(double) const override { return model_->stable_dt(cfl_); }
+  std::string fastest_signal() const override { return model_->fastest_signal(); }
   void advance(RunState& s, double t, double dt) override { model_->step(s, t, dt); }
   void fill_fields(RunState& s, double) const override {
     model_->project(s, true);

@@ -16,6 +16,7 @@ using namespace crater::materials;
 
 TEST(Eos, MieGruneisenHandValues) {
   MieGruneisen e{2790.0, 5330.0, 1.34, 2.0};
+  e.bounded_expansion = false;  // the paper's Gamma rho = Gamma0 rho0 (the bounded form below)
   // mu = 0.1: 2790 * 5330^2 * 0.1 * (1 + 0 * 0.1) / (1 - 0.34 * 0.1)^2 = 8.493845724e9,
   // plus Gamma0 rho0 e = 2 * 2790 * 1000 = 5.58e6.
   const double rho = 1.1 * 2790.0;
@@ -29,6 +30,50 @@ TEST(Eos, MieGruneisenHandValues) {
   const EosValue v = e.eval(rho, eps);
   EXPECT_NEAR(v.p_rho, (e.eval(rho + h, eps).p - e.eval(rho - h, eps).p) / (2 * h), 1e-6 * v.p_rho);
   EXPECT_NEAR(v.p_eps, (e.eval(rho, eps + 1e3).p - e.eval(rho, eps - 1e3).p) / 2e3, 1e-9);
+}
+
+// [eos] expansion = "bounded" (the default): below rho0 the thermal term is
+// Gamma0 (2 - x) eps (x = rho/rho0) instead of the paper's Gamma0 rho0 eps / rho; the two
+// meet with their first derivatives at rho0, and the bounded one's pressure and sound speed
+// stay finite as a hot state thins out, where the paper's grow as 1/rho and 1/rho^2.
+TEST(Eos, MieGruneisenBoundedExpansion) {
+  MieGruneisen b{2790.0, 5330.0, 1.34, 2.0}, paper = b;
+  paper.bounded_expansion = false;
+  ASSERT_TRUE(b.bounded_expansion);
+  const double rho0 = 2790.0, e = 1.0e6;
+  auto sound2 = [](const EosValue& v, double rho, double eps) { return v.p_rho + v.p_eps * (v.p + eps) / rho; };
+  // Compressed: the same bit for bit.
+  const EosValue c1 = b.eval(1.1 * rho0, 1.1 * rho0 * e), c2 = paper.eval(1.1 * rho0, 1.1 * rho0 * e);
+  EXPECT_EQ(c1.p, c2.p);
+  EXPECT_EQ(c1.p_rho, c2.p_rho);
+  EXPECT_EQ(c1.p_eps, c2.p_eps);
+  // Just below rho0: p, p_rho and p_eps meet the paper's (the difference is (1 - x)^2 small).
+  const double x = 1.0 - 1e-6, rho = x * rho0;
+  const EosValue v = b.eval(rho, rho * e), w = paper.eval(rho, rho * e);
+  EXPECT_NEAR(v.p, w.p, 1e-9 * std::fabs(w.p));
+  EXPECT_NEAR(v.p_rho, w.p_rho, 1e-6 * std::fabs(w.p_rho));
+  EXPECT_NEAR(v.p_eps, w.p_eps, 1e-6 * w.p_eps);
+  // mu = -0.05 by hand: rho0 C0^2 mu + Gamma0 (2 - 0.95) eps = -3.963151e9 + 2 * 1.05 * 2650.5 * 1e6.
+  const double r95 = 0.95 * rho0;
+  EXPECT_NEAR(b.eval(r95, r95 * e).p, -2790.0 * 5330.0 * 5330.0 * 0.05 + 2.0 * 1.05 * r95 * e, 1e-3);
+  // Its derivatives by central differences, and eps_from_p inverts it.
+  const EosValue d = b.eval(r95, r95 * e);
+  const double hr = 1e-3, he = 1e3;
+  EXPECT_NEAR(d.p_rho, (b.eval(r95 + hr, r95 * e).p - b.eval(r95 - hr, r95 * e).p) / (2 * hr), 1e-6 * std::fabs(d.p_rho));
+  EXPECT_NEAR(d.p_eps, (b.eval(r95, r95 * e + he).p - b.eval(r95, r95 * e - he).p) / (2 * he), 1e-9);
+  EXPECT_NEAR(b.eval(r95, b.eps_from_p(r95, -1.0e9)).p, -1.0e9, 1e-3);
+  // Thinning out at 15 MJ/kg under a 2 GPa cutoff (an under-resolved jet): the paper's form
+  // pushes with ~Gamma0 rho0 e whatever the density and its sound speed grows as 1/rho; the
+  // bounded form's tends to C0^2 + 2 Gamma0 e.
+  b.tensile_limit = paper.tensile_limit = 2.0e9;
+  const double hot = 1.5e7;
+  for (double r : {26.0, 2.6, 0.26}) {
+    const EosValue vb = b.eval(r, r * hot), vp = paper.eval(r, r * hot);
+    EXPECT_LT(std::fabs(vb.p), 2.0 * 2.0 * r * hot + 1.0) << r;  // |p| <= 2 Gamma0 rho e (cutoff ~ 0 here)
+    EXPECT_GT(vp.p, 1e9) << r;
+    EXPECT_NEAR(std::sqrt(sound2(vb, r, r * hot)), std::sqrt(5330.0 * 5330.0 + 2.0 * 2.0 * hot), 0.02 * 5330.0) << r;
+    EXPECT_GT(sound2(vp, r, r * hot), 1e10) << r;  // > 100 km/s
+  }
 }
 
 TEST(Eos, PolynomialAndIdealGasHandValues) {

@@ -18,6 +18,20 @@
 // impact (rho ~ 1300 kg/m^3 at 6 MJ/kg, p_eos ~ -10 GPa) has an imaginary sound speed; a
 // constant cutoff of 2 GPa still lost it at 0.1 mm, where the projectile's axis expanded to
 // 610 kg/m^3. Without the key the EOS is unchanged.
+//
+// Expansion ([eos] expansion = "bounded", the default, or "paper"): the paper's
+// Gamma = Gamma0 rho0 / rho (Gamma rho constant) grows without bound as the material
+// expands, so a hot, thin state keeps the pressure Gamma0 rho0 e of the solid at any
+// density: a vertex of an under-resolved jet at 26 kg/m^3 and 15 MJ/kg (the 6 km/s al1100
+// sphere on al1100 at 0.067 mm, 0.9 us) pushes at 80 GPa with a sound speed of 130 km/s, and
+// the step fell from 2.6e-9 s to 3.4e-12 s. "bounded" takes, below rho0 (x = rho/rho0 < 1),
+//   Gamma rho = Gamma0 rho0 x (2 - x),   p = rho0 C0^2 mu + Gamma0 (2 - x) eps,
+// which meets the paper's form with its first derivative at x = 1 (p, p_rho and p_eps are
+// continuous there), differs from it by (1 - x)^2 of the thermal term (0.04 % at the 2 %
+// expansion of a spalling plate), keeps Gamma between Gamma0 and 2 Gamma0 and lets the
+// thermal pressure vanish with the density, as a gas's does. Its sound speed,
+// c^2 = C0^2 - Gamma0 eps / rho0 + Gamma0 (2 - x)(p + eps) / rho, tends to C0^2 + 2 Gamma0 e
+// as rho -> 0 under the cutoff; the cutoff's bound below holds for it as well.
 #include "solve/materials/eos/eos_state.hpp"
 
 namespace crater::materials {
@@ -25,13 +39,32 @@ namespace crater::materials {
 struct MieGruneisen : crater::MieGruneisenEos {
   static constexpr const char* kName = "mie_gruneisen";
   double tensile_limit = 0.0;  // T (Pa); 0: no cutoff
+  bool bounded_expansion = true;  // [eos] expansion = "bounded" (true) or "paper"
   EosValue eval(double rho, double eps) const {
-    EosValue v = crater::MieGruneisenEos::eval(rho, eps);
+    EosValue v;
+    if (bounded_expansion) {
+      double f, df;
+      cold(rho, f, df);
+      const double x = rho / rho0, g = gamma0 * rho0;
+      const bool expanded = x < 1.0;  // selects: loops over points vectorise
+      const double ge = gamma0 * (2.0 - x);
+      v.p = expanded ? f + ge * eps : f + g * eps / rho;
+      v.p_rho = expanded ? df - gamma0 * eps / rho0 : df - g * eps / (rho * rho);
+      v.p_eps = expanded ? ge : g / rho;
+    } else {
+      v = crater::MieGruneisenEos::eval(rho, eps);
+    }
     if (tensile_limit > 0.0) {
       const double x = rho / rho0, p_min = -tensile_limit * x * x;
       v.p = v.p < p_min ? p_min : v.p;  // a select: loops over points vectorise
     }
     return v;
+  }
+  double eps_from_p(double rho, double p) const {
+    if (!bounded_expansion || rho >= rho0) return crater::MieGruneisenEos::eps_from_p(rho, p);
+    double f, df;
+    cold(rho, f, df);
+    return (p - f) / (gamma0 * (2.0 - rho / rho0));
   }
   // Beyond the pole (1 - (s - 1) mu -> 0) the EOS is meaningless.
   bool admissible(double rho, const EosValue&, double c2) const {
