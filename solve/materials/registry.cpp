@@ -79,13 +79,17 @@ const std::map<std::string, EosFactory>& eos_registry() {
        }},
       {Polynomial::kName,
        [](const MaterialModels& m, Params& p) {
-         p.keys({"model", "K1", "K2", "K3"});
+         p.keys({"model", "K1", "K2", "K3", "tensile_limit"});
          Polynomial e;
          e.rho0 = m.density;
          e.K1 = p.get("K1", dim::pressure);
          e.K2 = p.get_or("K2", dim::pressure, 0.0);
          e.K3 = p.get_or("K3", dim::pressure, 0.0);
          positive(p, "K1", e.K1);
+         if (p.has("tensile_limit")) {
+           e.tensile_limit = p.get("tensile_limit", dim::pressure);
+           positive(p, "tensile_limit", e.tensile_limit);
+         }
          p.finish();
          return build(e, m);
        }},

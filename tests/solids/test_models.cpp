@@ -81,6 +81,14 @@ TEST(Eos, PolynomialAndIdealGasHandValues) {
   // mu = 0.1: 45.4e9 * 0.1 - 130e9 * 0.01 + 290e9 * 0.001 = 3.53e9; mu = -0.1: K1 mu.
   EXPECT_NEAR(g.eval(1.1 * 2530.0, 0.0).p, 3.53e9, 1.0);
   EXPECT_NEAR(g.eval(0.9 * 2530.0, 0.0).p, -4.54e9, 1.0);
+  // With a tensile limit (JH-2's T, 0.15 GPa for the glass) the tension stops at -T x^2,
+  // the derivative stays K1 / rho0 (the sound speed real); compression is unchanged.
+  Polynomial t = g;
+  t.tensile_limit = 0.15e9;
+  EXPECT_DOUBLE_EQ(t.eval(0.9 * 2530.0, 0.0).p, -0.15e9 * 0.81);
+  EXPECT_DOUBLE_EQ(t.eval(0.9 * 2530.0, 0.0).p_rho, 45.4e9 / 2530.0);
+  EXPECT_DOUBLE_EQ(t.eval(0.999 * 2530.0, 0.0).p, g.eval(0.999 * 2530.0, 0.0).p);  // -45 MPa: above -T
+  EXPECT_DOUBLE_EQ(t.eval(1.1 * 2530.0, 0.0).p, g.eval(1.1 * 2530.0, 0.0).p);
   IdealGas a{1.4};
   EXPECT_DOUBLE_EQ(a.eval(1.0, 2.5).p, 1.0);
 }

@@ -25,9 +25,10 @@
 //     (the paper gives none).
 //   * Bulking (the pressure increment from the lost elastic energy, beta) is not modelled:
 //     beta = 0, JH-2's own default for glass in the paper's use.
-//   * The hydrostatic tensile limit -T (1 - D) is not enforced on the EOS pressure: where
+//   * The hydrostatic tensile limit -T (1 - D) is not enforced by the strength: where
 //     P* + T* <= 0 the intact strength is 0 (the deviator returns to 0), the pressure
-//     stays the EOS's.
+//     stays the EOS's. The EOS's own `tensile_limit` (polynomial.hpp, mie_gruneisen.hpp)
+//     floors it at -T (rho/rho0)^2, T the material's; the damage's (1 - D) is not applied.
 #include <algorithm>
 #include <cmath>
 #include <limits>
