@@ -143,6 +143,24 @@ double Solver::max_speed_marched(bool& outside) const {
   return smax;
 }
 
+double Solver::fastest_vertex(const std::vector<double>* phi, double below, int& fi, int& fj) const {
+  const int n0 = grid_.cells[0], n1 = grid_.cells[1];
+  std::vector<double> sp(std::size_t(n0 + 1)), x(sp.size());
+  for (int i = 0; i <= n0; ++i) x[std::size_t(i)] = grid_.xn(i);
+  double best = -1.0;
+  fi = fj = -1;
+  for (int j = 0; j <= n1; ++j) {
+    const double* U[kMaxComponents];
+    for (int c = 0; c < nc_; ++c) U[c] = &V_.U[c][grid_.node(0, j)];
+    physics_->signal_speeds(PointRow{n0 + 1, U, U, U, x.data(), grid_.yn(j)}, nullptr, nullptr, sp.data());
+    for (int i = 0; i <= n0; ++i) {
+      if (phi && !((*phi)[grid_.node(i, j)] < below)) continue;
+      if (sp[std::size_t(i)] > best) best = sp[std::size_t(i)], fi = i, fj = j;
+    }
+  }
+  return best;
+}
+
 void Solver::advance(double dt) {
   if (!(dt > 0.0) || !std::isfinite(dt))
     throw RunError("cese: time step " + std::to_string(dt) + " is not positive at cycle " +

@@ -49,6 +49,10 @@ class Solver {
   // whether any vertex lies outside those: a caller that knows what they hold adds their
   // speed (the multimaterial mode: its dormant state).
   double max_speed_marched(bool& outside) const;
+  // The vertex (i, j) of the largest signal speed over the grid, or over the vertices p with
+  // (*phi)[p] < below where phi is given; returns the speed (-1: no vertex). For the message
+  // of a collapsed time step, not the step itself.
+  double fastest_vertex(const std::vector<double>* phi, double below, int& i, int& j) const;
   // One full step of size dt (both half steps). Throws RunError at a non-physical state.
   void advance(double dt);
   // Steps until t_end (last step shortened to land on it); returns the number of steps.

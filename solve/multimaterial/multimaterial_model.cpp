@@ -225,26 +225,19 @@ std::string MultiModel::fastest_signal() const {
   const double band = scene_.interfaces.band_cells * g.hmin();
   double best = -1.0;
   std::string where = "no vertex in any material's region";
-  std::vector<double> sp(std::size_t(g.cells[0] + 1)), x(sp.size());
-  for (int i = 0; i <= g.cells[0]; ++i) x[std::size_t(i)] = g.xn(i);
   for (const auto& m : mats_) {
+    int i, j;
+    const double s = m.solver->fastest_vertex(&m.phi, band, i, j);
+    if (!(s > best)) continue;
+    best = s;
     const auto& V = m.solver->vertices();
-    for (int j = 0; j <= g.cells[1]; ++j) {
-      const double* U[kMaxComponents];
-      for (int c = 0; c < m.physics->components(); ++c) U[c] = &V.U[c][g.node(0, j)];
-      m.physics->signal_speeds(PointRow{g.cells[0] + 1, U, U, U, x.data(), g.yn(j)}, nullptr, nullptr, sp.data());
-      for (int i = 0; i <= g.cells[0]; ++i) {
-        const std::size_t p = g.node(i, j);
-        if (!(m.phi[p] < band) || !(sp[std::size_t(i)] > best)) continue;
-        best = sp[std::size_t(i)];
-        const double rho = V.U[0][p];
-        char b[320];
-        std::snprintf(b, sizeof b, "a signal speed of %.3e m/s in material '%s' at vertex (i=%d, j=%d) x=%g m y=%g m "
-                      "(rho = %.4g kg/m^3, velocity (%.4g, %.4g) m/s)", best, m.name.c_str(), i, j, g.xn(i), g.yn(j),
-                      rho, V.U[1][p] / rho, V.U[2][p] / rho);
-        where = b;
-      }
-    }
+    const std::size_t p = g.node(i, j);
+    const double rho = V.U[0][p];
+    char b[320];
+    std::snprintf(b, sizeof b, "a signal speed of %.3e m/s in material '%s' at vertex (i=%d, j=%d) x=%g m y=%g m "
+                  "(rho = %.4g kg/m^3, velocity (%.4g, %.4g) m/s)", s, m.name.c_str(), i, j, g.xn(i), g.yn(j),
+                  rho, V.U[1][p] / rho, V.U[2][p] / rho);
+    where = b;
   }
   return where;
 }

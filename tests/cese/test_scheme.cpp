@@ -173,5 +173,30 @@ TEST(Scheme, SodDensityError) {
   EXPECT_GT(std::log2(e100 / e200), 0.75);
 }
 
+
+// fastest_vertex (the message of a collapsed step) finds the vertex of the largest signal
+// speed, over the grid or over a masked part of it.
+TEST(Scheme, FastestVertexFindsTheLargestSignal) {
+  const Grid g = test::square(16);
+  cese::Solver s(g, make_ideal_gas(1.4), cese::Options{}, test::all_sides(Boundary::periodic));
+  s.set_initial([&](double x, double y, double* w) {
+    const bool hot = std::fabs(x - 0.25) < 0.01 && std::fabs(y - 0.75) < 0.01;   // vertex (4, 12)
+    const bool warm = std::fabs(x - 0.75) < 0.01 && std::fabs(y - 0.25) < 0.01;  // vertex (12, 4)
+    w[0] = 1.0, w[1] = hot ? 50.0 : warm ? 20.0 : 0.0, w[2] = 0.0, w[3] = 1.0;
+  });
+  int i, j;
+  const double v = s.fastest_vertex(nullptr, 0.0, i, j);
+  EXPECT_EQ(i, 4);
+  EXPECT_EQ(j, 12);
+  EXPECT_NEAR(v, 50.0 + std::sqrt(1.4), 1e-9);
+  std::vector<double> phi(g.node_count(), 1.0);
+  for (int b = 0; b <= 16; ++b)
+    for (int a = 0; a <= 16; ++a)
+      if (b < 8) phi[g.node(a, b)] = -1.0;  // the lower half only
+  s.fastest_vertex(&phi, 0.0, i, j);
+  EXPECT_EQ(i, 12);
+  EXPECT_EQ(j, 4);
+}
+
 }  // namespace
 }  // namespace crater
