@@ -3,13 +3,13 @@
 
 usage: check_spall.py POST_DIR
 Bounds from the levels measured with correction = "budget_momentum", its default band
-(correction_band = "inside") and the interface power from both sides (pipelines/spall/README.md):
-crater depth 4.901 / 5.159 / 5.828 mm at h = 0.5 / 0.333 / 0.2 mm (4.901 at 0.5 mm with the
-test's checkpoints every 5 us too), radius 3.525 / 4.213 / 4.645 mm, rear bulge 0.461 / 0.484 /
-0.546 mm; each grows with resolution, by up to 0.67 mm (depth), 0.69 mm (radius) and 0.062 mm
-(bulge) per level, so the coarse value must lie between its measured value less one such step
-and the value at 0.2 mm. Conservation at this level: mass -1e-12 % at the end (largest 1e-12 %),
-energy 4e-13 % (largest 2.8 %), axial momentum 6e-13 % (largest 0.40 %); the issue's criterion
+(correction_band = "inside"), the interface power from both sides and the bounded
+Mie-Gruneisen expansion (pipelines/spall/README.md): crater depth 4.886 / 5.165 / 5.821 mm at
+h = 0.5 / 0.333 / 0.2 mm, radius 3.519 / 4.218 / 4.644 mm, rear bulge 0.430 / 0.468 / 0.547 mm;
+each grows with resolution, by up to 0.66 mm (depth), 0.70 mm (radius) and 0.079 mm (bulge)
+per level, so the coarse value must lie between its measured value less one such step and the
+value at 0.2 mm. Conservation at this level: mass 2e-12 % at the end (largest 2e-12 %),
+energy -1e-12 % (largest 2.8 %), axial momentum 2e-13 % (largest 0.39 %); the issue's criterion
 is 0.1 % of mass.
 """
 import csv
@@ -21,9 +21,9 @@ import sys
 from bounds import check_bounds, check_conservation
 
 BOUNDS = {
-    "crater_depth_mm": (4.901 - 0.67, 5.828),
-    "crater_radius_mm": (3.525 - 0.69, 4.645),
-    "rear_bulge_mm": (0.461 - 0.062, 0.546),
+    "crater_depth_mm": (4.886 - 0.66, 5.821),
+    "crater_radius_mm": (3.519 - 0.70, 4.644),
+    "rear_bulge_mm": (0.430 - 0.079, 0.547),
 }
 
 
