@@ -41,19 +41,18 @@ struct MieGruneisen : crater::MieGruneisenEos {
   double tensile_limit = 0.0;  // T (Pa); 0: no cutoff
   bool bounded_expansion = true;  // [eos] expansion = "bounded" (true) or "paper"
   EosValue eval(double rho, double eps) const {
+    // One path of selects for both forms (the paper's is the compressed branch's formula at
+    // any density): a branch on bounded_expansion inside the solid's loops over points kept
+    // them from vectorising (bench-solids' elastic-plastic state 152 -> 173 ns per update).
+    double f, df;
+    cold(rho, f, df);
+    const double x = rho / rho0, g = gamma0 * rho0;
+    const bool expanded = bounded_expansion & (x < 1.0);
+    const double ge = gamma0 * (2.0 - x);
     EosValue v;
-    if (bounded_expansion) {
-      double f, df;
-      cold(rho, f, df);
-      const double x = rho / rho0, g = gamma0 * rho0;
-      const bool expanded = x < 1.0;  // selects: loops over points vectorise
-      const double ge = gamma0 * (2.0 - x);
-      v.p = expanded ? f + ge * eps : f + g * eps / rho;
-      v.p_rho = expanded ? df - gamma0 * eps / rho0 : df - g * eps / (rho * rho);
-      v.p_eps = expanded ? ge : g / rho;
-    } else {
-      v = crater::MieGruneisenEos::eval(rho, eps);
-    }
+    v.p = expanded ? f + ge * eps : f + g * eps / rho;
+    v.p_rho = expanded ? df - gamma0 * eps / rho0 : df - g * eps / (rho * rho);
+    v.p_eps = expanded ? ge : g / rho;
     if (tensile_limit > 0.0) {
       const double x = rho / rho0, p_min = -tensile_limit * x * x;
       v.p = v.p < p_min ? p_min : v.p;  // a select: loops over points vectorise
