@@ -30,7 +30,9 @@ TEST(Levelset, CircleSignedDistanceIsExactInBand) {
       const double p = phi[g.cell(i, j)];
       EXPECT_EQ(p < 0, r < 0) << i << "," << j;  // sign right everywhere
       if (std::fabs(r) < 3.9 * g.hmin()) err = std::max(err, std::fabs(p - r));
-      if (std::fabs(r) > 4.1 * g.hmin()) EXPECT_NEAR(std::fabs(p), 4.0 * g.hmin(), 1e-12);
+      if (std::fabs(r) > 4.1 * g.hmin()) {
+        EXPECT_NEAR(std::fabs(p), 4.0 * g.hmin(), 1e-12);
+      }
       inside += p < 0;
     }
   // Chord sagitta of an inscribed polygon with spacing h/4: s^2 / (8 r).
@@ -62,7 +64,9 @@ TEST(Levelset, NearestMarkerFormAgreesNearCircle) {
   for (int j = 0; j < 50; ++j)
     for (int i = 0; i < 50; ++i) {
       const std::size_t c = g.cell(i, j);
-      if (std::fabs(a[c]) < 2 * g.hmin()) EXPECT_NEAR(a[c], b[c], 1e-4);
+      if (std::fabs(a[c]) < 2 * g.hmin()) {
+        EXPECT_NEAR(a[c], b[c], 1e-4);
+      }
     }
 }
 

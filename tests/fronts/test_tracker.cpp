@@ -95,7 +95,9 @@ TEST(Tracker, SplineInsertionStaysOnTheCircle) {
     for (std::size_t k = 0; k < f.size(); ++k)
       err = std::max(err, std::fabs(std::hypot(f.x[k] - 0.5, f.y[k] - 0.5) - 0.02));
     const double l = 2 * ft.marker_spacing();  // old link length (about)
-    if (std::string(ins) == "midpoint") EXPECT_NEAR(err, l * l / (8 * 0.02), 0.2 * err);
+    if (std::string(ins) == "midpoint") {
+      EXPECT_NEAR(err, l * l / (8 * 0.02), 0.2 * err);
+    }
     else EXPECT_LT(err, 0.05 * l * l / (8 * 0.02));
   }
 }

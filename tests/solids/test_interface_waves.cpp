@@ -150,7 +150,9 @@ TEST(InterfaceWaves, CurveIsMonotoneAndContinuous) {
     const WaveEnd r = a.iface->wave(a.w.data(), 1, 0, s);
     ASSERT_TRUE(r.ok) << s;
     EXPECT_GT(r.du, last) << s;
-    if (last > -1e29) EXPECT_LT(r.du - last, 0.05 * 1e9 / (2770.0 * 5000.0)) << s;
+    if (last > -1e29) {
+      EXPECT_LT(r.du - last, 0.05 * 1e9 / (2770.0 * 5000.0)) << s;
+    }
     last = r.du;
   }
 }
