@@ -428,6 +428,23 @@ std::shared_ptr<const Physics> make_physics(const MaterialModels& m) {
   return eos_registry().at(m.eos)(m, p);
 }
 
+std::string eos_options(const MaterialModels& m) {
+  toml::table t = toml::parse(m.eos_text, "materials." + m.name + ".eos");
+  std::string out;
+  if (m.eos == MieGruneisen::kName) {
+    const auto* e = t.get_as<std::string>("expansion");
+    out = std::string("expansion ") + (e ? e->get() : "bounded");
+  }
+  if (const toml::node* n = t.get("tensile_limit")) {
+    char b[64];
+    const double v = n->value<double>().value_or(0.0);
+    if (n->is_string()) std::snprintf(b, sizeof b, "tensile limit %s", n->as_string()->get().c_str());
+    else std::snprintf(b, sizeof b, "tensile limit %g Pa", v);
+    out += (out.empty() ? "" : ", ") + std::string(b);
+  }
+  return out;
+}
+
 std::shared_ptr<const Physics> make_material_physics(const MaterialSpec& spec,
                                                      const PhysicsRequest& req) {
   return make_physics(parse_material_models(spec.name, spec.text, req));

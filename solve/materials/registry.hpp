@@ -49,6 +49,10 @@ struct MaterialModels {
 MaterialModels parse_material_models(const std::string& name, const std::string& toml_text,
                                      const PhysicsRequest& req = {});
 std::shared_ptr<const Physics> make_physics(const MaterialModels& m);
+// The EOS's effective options beyond its constants, for the run's echo: "expansion bounded,
+// tensile limit 2e+09 Pa" for a Mie-Gruneisen EOS, "tensile limit ..." for a polynomial one
+// that has it, "" otherwise.
+std::string eos_options(const MaterialModels& m);
 
 // The integrator's entry point: a scene material to its Physics.
 std::shared_ptr<const Physics> make_material_physics(const MaterialSpec& m,

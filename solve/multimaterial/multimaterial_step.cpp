@@ -62,7 +62,10 @@ class MultiStepper : public Stepper {
   std::string describe() const override {
     const InterfaceSpec& f = model_->scene().interfaces;
     std::string out = "  materials:";
-    for (const auto& m : model_->materials()) out += " " + m.name + " (" + m.physics->name() + ")";
+    for (const auto& m : model_->materials()) {
+      const std::string eo = materials::eos_options(m.models);
+      out += " " + m.name + " (" + m.physics->name() + (eo.empty() ? "" : "; EOS " + eo) + ")";
+    }
     char buf[384];
     std::snprintf(buf, sizeof buf, "\n  interfaces: coupling %s, band %.3g cells, friction %.3g, separation %s, free surface %s, "
                   "free-surface velocity %s, Riemann problem %s, correction %s%s%s", f.coupling.c_str(), f.band_cells,

@@ -76,6 +76,17 @@ TEST(Eos, MieGruneisenBoundedExpansion) {
   }
 }
 
+// The run's echo of the EOS's effective options (eos_options): the expansion form with its
+// default, the tensile limit as written.
+TEST(Eos, OptionsEchoed) {
+  const std::string al = library_material_text("al1100");
+  EXPECT_EQ(eos_options(parse_material_models("al", al)), "expansion bounded");
+  std::string t = al;
+  t.insert(t.find("[eos]\n") + 6, "expansion = \"paper\"\ntensile_limit = \"2 GPa\"\n");
+  EXPECT_EQ(eos_options(parse_material_models("al", t)), "expansion paper, tensile limit 2 GPa");
+  EXPECT_EQ(eos_options(parse_material_models("glass", library_material_text("soda_lime_glass"))), "");
+}
+
 TEST(Eos, PolynomialAndIdealGasHandValues) {
   Polynomial g{2530.0, 45.4e9, -130.0e9, 290.0e9};
   // mu = 0.1: 45.4e9 * 0.1 - 130e9 * 0.01 + 290e9 * 0.001 = 3.53e9; mu = -0.1: K1 mu.
