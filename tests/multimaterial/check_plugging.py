@@ -4,12 +4,14 @@ plugging_coarse.sh).
 
 usage: check_plugging.py OUT
 Bounds from the levels measured with correction = "budget_momentum", its default band
-(correction_band = "inside") and the interface power from both sides (pipelines/plugging/
-README.md): residual velocity 134.9 / 174.0 m/s at h = 0.5 / 0.25 mm, plug 15.33 / 18.68 g at
-146.1 / 164.1 m/s, separated by 130 / 110 us (checkpoints every 10 us). The test writes
-checkpoints every 20 us (output times clip steps): 134.7 m/s, 15.50 g, separated by 140 us.
-Both grow with resolution, the residual velocity by 39.0 m/s and the plug by 3.35 g from 0.5 to
-0.25 mm, so the coarse value must lie between its measured value less one such step and the
+(correction_band = "inside"), the interface power from both sides and the bounded
+Mie-Gruneisen expansion (pipelines/plugging/README.md): residual velocity 134.9 / 178.6 m/s at
+h = 0.5 / 0.25 mm, plug 15.33 / 18.14 g at 146.1 / 176.8 m/s, separated by 130 / 110 us
+(checkpoints every 10 us; with the paper's expansion 134.9 / 174.0 m/s and 15.33 / 18.68 g).
+The test writes checkpoints every 20 us (output times clip steps): 134.7 m/s, 15.50 g,
+separated by 140 us. Both grow with resolution, the residual velocity by 43.7 m/s and the plug
+by 2.81 g from 0.5 to 0.25 mm (39.0 m/s and 3.35 g with the paper's expansion; the bounds take
+the larger steps), so the coarse value must lie between its measured value less one such step and the
 finer level's; the plug must have separated within one output interval of the measured 140 us;
 the projectile's velocity has settled (crater-post's residual_settled; its range over the
 quietest window after the separation is 0.068 m/s with checkpoints every 10 us, 0.094 m/s with
@@ -25,8 +27,8 @@ import sys
 from bounds import check_bounds, check_conservation
 
 BOUNDS = {
-    "residual_velocity_m_s": (134.7 - 39.0, 174.0),
-    "plug_mass_g": (15.50 - 3.35, 18.68),
+    "residual_velocity_m_s": (134.7 - 43.7, 178.6),
+    "plug_mass_g": (15.50 - 3.35, 18.14),
 }
 
 
