@@ -35,7 +35,8 @@ TEST(Eos, MieGruneisenHandValues) {
 // [eos] expansion = "bounded" (the default): below rho0 the thermal term is
 // Gamma0 (2 - x) eps (x = rho/rho0) instead of the paper's Gamma0 rho0 eps / rho; the two
 // meet with their first derivatives at rho0, and the bounded one's pressure and sound speed
-// stay finite as a hot state thins out, where the paper's grow as 1/rho and 1/rho^2.
+// stay finite as a hot state thins out, where the paper's keeps the thermal term Gamma0 rho0 e
+// and its sound speed grows as 1/rho.
 TEST(Eos, MieGruneisenBoundedExpansion) {
   MieGruneisen b{2790.0, 5330.0, 1.34, 2.0}, paper = b;
   paper.bounded_expansion = false;
@@ -63,8 +64,9 @@ TEST(Eos, MieGruneisenBoundedExpansion) {
   EXPECT_NEAR(d.p_eps, (b.eval(r95, r95 * e + he).p - b.eval(r95, r95 * e - he).p) / (2 * he), 1e-9);
   EXPECT_NEAR(b.eval(r95, b.eps_from_p(r95, -1.0e9)).p, -1.0e9, 1e-3);
   // Thinning out at 15 MJ/kg under a 2 GPa cutoff (an under-resolved jet): the paper's form
-  // pushes with ~Gamma0 rho0 e whatever the density and its sound speed grows as 1/rho; the
-  // bounded form's tends to C0^2 + 2 Gamma0 e.
+  // keeps a pressure of GPa (its thermal term Gamma0 rho0 e = 84 GPa against the cold term's
+  // -79) whatever the density, and its sound speed grows as 1/rho; the bounded form's pressure
+  // vanishes with the density and its c^2 tends to C0^2 + 2 Gamma0 e.
   b.tensile_limit = paper.tensile_limit = 2.0e9;
   const double hot = 1.5e7;
   for (double r : {26.0, 2.6, 0.26}) {

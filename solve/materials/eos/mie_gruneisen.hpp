@@ -21,10 +21,11 @@
 //
 // Expansion ([eos] expansion = "bounded", the default, or "paper"): the paper's
 // Gamma = Gamma0 rho0 / rho (Gamma rho constant) grows without bound as the material
-// expands, so a hot, thin state keeps the pressure Gamma0 rho0 e of the solid at any
+// expands, so a hot, thin state keeps the solid's thermal pressure Gamma0 rho0 e at any
 // density: a vertex of an under-resolved jet at 26 kg/m^3 and 15 MJ/kg (the 6 km/s al1100
-// sphere on al1100 at 0.067 mm, 0.9 us) pushes at 80 GPa with a sound speed of 130 km/s, and
-// the step fell from 2.6e-9 s to 3.4e-12 s. "bounded" takes, below rho0 (x = rho/rho0 < 1),
+// sphere on al1100 at 0.067 mm, 0.9 us) has a thermal term of 82 GPa against the cold
+// term's -80, 2.4 GPa of pressure and, from c^2 = C0^2 + Gamma0 rho0 p / rho^2, a sound
+// speed of 140 km/s; the step fell from 2.6e-9 s to 3.4e-12 s. "bounded" takes, below rho0 (x = rho/rho0 < 1),
 //   Gamma rho = Gamma0 rho0 x (2 - x),   p = rho0 C0^2 mu + Gamma0 (2 - x) eps,
 // which meets the paper's form with its first derivative at x = 1 (p, p_rho and p_eps are
 // continuous there), differs from it by (1 - x)^2 of the thermal term (0.04 % at the 2 %
@@ -54,7 +55,7 @@ struct MieGruneisen : crater::MieGruneisenEos {
     v.p_rho = expanded ? df - gamma0 * eps / rho0 : df - g * eps / (rho * rho);
     v.p_eps = expanded ? ge : g / rho;
     if (tensile_limit > 0.0) {
-      const double x = rho / rho0, p_min = -tensile_limit * x * x;
+      const double p_min = -tensile_limit * x * x;
       v.p = v.p < p_min ? p_min : v.p;  // a select: loops over points vectorise
     }
     return v;
