@@ -24,14 +24,12 @@ class HydroStepper : public Stepper {
   void fill_fields(RunState&, double) const override {}
   std::string fastest_signal() const override {
     const cese::Solver& s = model_->solver();
-    const Grid& g = s.grid();
     int i, j;
     const double v = s.fastest_vertex(nullptr, 0.0, i, j);
     if (i < 0) return "no vertex";
-    char buf[200];
-    std::snprintf(buf, sizeof buf, "a signal speed of %.3e m/s at vertex (i=%d, j=%d) x=%g m y=%g m (rho = %.4g)", v, i,
-                  j, g.xn(i), g.yn(j), s.vertices().U[0][g.node(i, j)]);
-    return buf;
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "a signal speed of %.3e m/s at ", v);
+    return buf + s.vertex_text(i, j);
   }
   std::string norm(const RunState&) const override {
     const cese::Solver& s = model_->solver();

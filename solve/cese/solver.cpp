@@ -161,6 +161,15 @@ double Solver::fastest_vertex(const std::vector<double>* phi, double below, int&
   return best;
 }
 
+std::string Solver::vertex_text(int i, int j) const {
+  const std::size_t p = grid_.node(i, j);
+  const double rho = V_.U[0][p];
+  char b[200];
+  std::snprintf(b, sizeof b, "vertex (i=%d, j=%d) x=%g m y=%g m (rho = %.4g, velocity (%.4g, %.4g) m/s)", i, j,
+                grid_.xn(i), grid_.yn(j), rho, V_.U[1][p] / rho, V_.U[2][p] / rho);
+  return b;
+}
+
 void Solver::advance(double dt) {
   if (!(dt > 0.0) || !std::isfinite(dt))
     throw RunError("cese: time step " + std::to_string(dt) + " is not positive at cycle " +

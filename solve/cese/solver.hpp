@@ -53,6 +53,9 @@ class Solver {
   // (*phi)[p] < below where phi is given; returns the speed (-1: no vertex). For the message
   // of a collapsed time step, not the step itself.
   double fastest_vertex(const std::vector<double>* phi, double below, int& i, int& j) const;
+  // "vertex (i=.., j=..) x=.. m y=.. m (rho = .., velocity (u, v) m/s)": a vertex's place and
+  // state for a run's messages.
+  std::string vertex_text(int i, int j) const;
   // One full step of size dt (both half steps). Throws RunError at a non-physical state.
   void advance(double dt);
   // Steps until t_end (last step shortened to land on it); returns the number of steps.

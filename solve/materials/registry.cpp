@@ -48,6 +48,14 @@ void positive(Params& p, const std::string& key, double v) {
   if (!(v > 0.0)) p.fail(key, "must be positive (got " + std::to_string(v) + ")");
 }
 
+// [eos] tensile_limit (Pa, positive), 0 where the key is absent (eos_state.hpp's tensile_floor).
+double tensile_limit(Params& p) {
+  if (!p.has("tensile_limit")) return 0.0;
+  const double T = p.get("tensile_limit", dim::pressure);
+  positive(p, "tensile_limit", T);
+  return T;
+}
+
 const std::map<std::string, EosFactory>& eos_registry() {
   static const std::map<std::string, EosFactory> r = {
       {MieGruneisen::kName,
@@ -60,14 +68,13 @@ const std::map<std::string, EosFactory>& eos_registry() {
          e.gamma0 = p.get("gamma0", dim::none);
          positive(p, "c0", e.c0);
          positive(p, "gamma0", e.gamma0);
-         const std::string expansion = p.text_or("expansion", "bounded");
+         const std::string expansion = p.text_or("expansion", MieGruneisen::kDefaultExpansion);
          if (expansion != "bounded" && expansion != "paper")
            p.fail("expansion", "must be \"bounded\" (Gamma rho -> 0 as rho -> 0, the default) or \"paper\" "
                                "(Gamma rho = Gamma0 rho0 at any density), got \"" + expansion + "\"");
          e.bounded_expansion = expansion == "bounded";
-         if (p.has("tensile_limit")) {
-           e.tensile_limit = p.get("tensile_limit", dim::pressure);
-           positive(p, "tensile_limit", e.tensile_limit);
+         e.tensile_limit = tensile_limit(p);
+         if (e.tensile_limit > 0.0) {
            const double most = e.rho0 * e.c0 * e.c0 / e.gamma0;
            if (!(e.tensile_limit < most))
              p.fail("tensile_limit", "must be below rho0 c0^2 / gamma0 = " + std::to_string(most) +
@@ -86,10 +93,7 @@ const std::map<std::string, EosFactory>& eos_registry() {
          e.K2 = p.get_or("K2", dim::pressure, 0.0);
          e.K3 = p.get_or("K3", dim::pressure, 0.0);
          positive(p, "K1", e.K1);
-         if (p.has("tensile_limit")) {
-           e.tensile_limit = p.get("tensile_limit", dim::pressure);
-           positive(p, "tensile_limit", e.tensile_limit);
-         }
+         e.tensile_limit = tensile_limit(p);
          p.finish();
          return build(e, m);
        }},
@@ -433,13 +437,12 @@ std::string eos_options(const MaterialModels& m) {
   std::string out;
   if (m.eos == MieGruneisen::kName) {
     const auto* e = t.get_as<std::string>("expansion");
-    out = std::string("expansion ") + (e ? e->get() : "bounded");
+    out = std::string("expansion ") + (e ? e->get() : MieGruneisen::kDefaultExpansion);
   }
   if (const toml::node* n = t.get("tensile_limit")) {
     char b[64];
-    const double v = n->value<double>().value_or(0.0);
     if (n->is_string()) std::snprintf(b, sizeof b, "tensile limit %s", n->as_string()->get().c_str());
-    else std::snprintf(b, sizeof b, "tensile limit %g Pa", v);
+    else std::snprintf(b, sizeof b, "tensile limit %g Pa", n->value<double>().value_or(0.0));
     out += (out.empty() ? "" : ", ") + std::string(b);
   }
   return out;

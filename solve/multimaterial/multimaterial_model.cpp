@@ -221,8 +221,7 @@ double MultiModel::stable_dt(double cfl) const {
 }
 
 std::string MultiModel::fastest_signal() const {
-  const Grid& g = grid_;
-  const double band = scene_.interfaces.band_cells * g.hmin();
+  const double band = scene_.interfaces.band_cells * grid_.hmin();
   double best = -1.0;
   std::string where = "no vertex in any material's region";
   for (const auto& m : mats_) {
@@ -230,14 +229,9 @@ std::string MultiModel::fastest_signal() const {
     const double s = m.solver->fastest_vertex(&m.phi, band, i, j);
     if (!(s > best)) continue;
     best = s;
-    const auto& V = m.solver->vertices();
-    const std::size_t p = g.node(i, j);
-    const double rho = V.U[0][p];
-    char b[320];
-    std::snprintf(b, sizeof b, "a signal speed of %.3e m/s in material '%s' at vertex (i=%d, j=%d) x=%g m y=%g m "
-                  "(rho = %.4g kg/m^3, velocity (%.4g, %.4g) m/s)", s, m.name.c_str(), i, j, g.xn(i), g.yn(j),
-                  rho, V.U[1][p] / rho, V.U[2][p] / rho);
-    where = b;
+    char b[160];
+    std::snprintf(b, sizeof b, "a signal speed of %.3e m/s in material '%s' at ", s, m.name.c_str());
+    where = b + m.solver->vertex_text(i, j);
   }
   return where;
 }

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 
 #include "helpers.hpp"
 #include "solve/exact/riemann.hpp"
@@ -189,6 +190,8 @@ TEST(Scheme, FastestVertexFindsTheLargestSignal) {
   EXPECT_EQ(i, 4);
   EXPECT_EQ(j, 12);
   EXPECT_NEAR(v, 50.0 + std::sqrt(1.4), 1e-9);
+  const std::string t = s.vertex_text(i, j);
+  EXPECT_NE(t.find("vertex (i=4, j=12) x=0.25 m y=0.75 m (rho = 1, velocity (50, 0) m/s)"), std::string::npos) << t;
   std::vector<double> phi(g.node_count(), 1.0);
   for (int b = 0; b <= 16; ++b)
     for (int a = 0; a <= 16; ++a)

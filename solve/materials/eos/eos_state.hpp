@@ -10,4 +10,12 @@ namespace crater::materials {
 
 using EosValue = crater::EosState;
 
+// The hydrodynamic tensile cutoff of an EOS's [eos] tensile_limit = T (mie_gruneisen.hpp
+// says why this form): p held at -T (rho/rho0)^2 where the EOS gives more tension, the
+// derivatives left as they are; T = 0: none. x = rho / rho0. A select: loops vectorise.
+inline double tensile_floor(double p, double x, double T) {
+  const double p_min = -T * x * x;
+  return T > 0.0 && p < p_min ? p_min : p;
+}
+
 }  // namespace crater::materials

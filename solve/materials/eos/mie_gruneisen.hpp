@@ -40,7 +40,9 @@ namespace crater::materials {
 struct MieGruneisen : crater::MieGruneisenEos {
   static constexpr const char* kName = "mie_gruneisen";
   double tensile_limit = 0.0;  // T (Pa); 0: no cutoff
-  bool bounded_expansion = true;  // [eos] expansion = "bounded" (true) or "paper"
+  // [eos] expansion = "bounded" (true, kDefaultExpansion) or "paper".
+  static constexpr const char* kDefaultExpansion = "bounded";
+  bool bounded_expansion = true;
   EosValue eval(double rho, double eps) const {
     // One path of selects for both forms (the paper's is the compressed branch's formula at
     // any density): a branch on bounded_expansion inside the solid's loops over points kept
@@ -54,10 +56,7 @@ struct MieGruneisen : crater::MieGruneisenEos {
     v.p = expanded ? f + ge * eps : f + g * eps / rho;
     v.p_rho = expanded ? df - gamma0 * eps / rho0 : df - g * eps / (rho * rho);
     v.p_eps = expanded ? ge : g / rho;
-    if (tensile_limit > 0.0) {
-      const double p_min = -tensile_limit * x * x;
-      v.p = v.p < p_min ? p_min : v.p;  // a select: loops over points vectorise
-    }
+    v.p = tensile_floor(v.p, x, tensile_limit);
     return v;
   }
   double eps_from_p(double rho, double p) const {

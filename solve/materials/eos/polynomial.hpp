@@ -22,11 +22,7 @@ struct Polynomial {
     const bool tension = mu <= 0.0;
     const double p = mu * (K1 + mu * (K2 + mu * K3));
     const double p_rho = (K1 + mu * (2.0 * K2 + 3.0 * mu * K3)) / rho0;
-    double pt = K1 * mu;
-    if (tensile_limit > 0.0) {
-      const double x = rho / rho0, p_min = -tensile_limit * x * x;
-      pt = pt < p_min ? p_min : pt;
-    }
+    const double pt = tensile_floor(K1 * mu, rho / rho0, tensile_limit);
     return {tension ? pt : p, tension ? K1 / rho0 : p_rho, 0.0};
   }
   double eps_from_p(double /*rho*/, double /*p*/) const { return 0.0; }
